@@ -1,0 +1,34 @@
+cmake_minimum_required(VERSION 3.25)
+project(hilbench VERSION 0.1.0 DESCRIPTION "Hardware-in-the-loop test bench" LANGUAGES CXX)
+
+option(HIL_BUILD_TESTS "Build the test suite" ON)
+option(HIL_BUILD_PERF "Build the benchmark programs in perf/" ON)
+option(HIL_WERROR "Treat compiler warnings as errors" OFF)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+find_package(box2d 2.4.1 REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(CLI11 REQUIRED)
+
+include(cmake/HilModule.cmake)
+
+add_subdirectory(common)
+add_subdirectory(plant)
+
+add_subdirectory(tools)
+if(HIL_BUILD_PERF)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(perf)
+endif()
+if(HIL_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()

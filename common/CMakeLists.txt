@@ -1,0 +1,3 @@
+hil_add_module(common
+  SOURCES random.cpp
+  PUBLIC_DEPS Eigen3::Eigen)

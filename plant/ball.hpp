@@ -1,0 +1,63 @@
+#pragma once
+// Table-tennis balls on the floor: their physical definition, where they start, and the
+// seeded scatter that places them.
+
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "common/pose.hpp"
+#include "common/random.hpp"
+
+class b2Body;
+class b2World;
+
+namespace hil::plant {
+
+struct ArenaDef;
+
+// A ball keeps its id for life: on the floor, in the storage, in flight, on the floor again.
+using BallId = std::uint32_t;
+inline constexpr BallId kNoBall = std::numeric_limits<BallId>::max();
+
+struct BallDef {
+  double radius = 0.020;               // m, ITTF regulation 40 mm ball
+  double mass = 0.0027;                // kg, ITTF regulation 2.7 g
+  double restitution = 0.8;            // celluloid/ABS ball on hard surfaces, 0.75–0.9
+  double friction = 0.05;              // contact friction; balls do not spin in the 2-D plant
+  double rolling_decel = 0.1;          // m/s², rolling resistance on a hard floor (≈ 0.01 g)
+  double linear_damping = 0.2;         // 1/s, air drag at rolling speeds
+  double restitution_threshold = 0.05; // m/s, slower impacts stick (Box2D's default, 1 m/s, kills slow bounces)
+
+  void validate(const std::string& at = "ball") const;
+};
+
+struct BallSpawn {
+  Eigen::Vector2d position{0.0, 0.0};  // m
+  Eigen::Vector2d velocity{0.0, 0.0};  // m/s
+};
+
+// Seeded random scatter over the arena, keeping clear of walls, obstacles, other balls, the
+// robot's start pose and the clearing bin.
+struct ScatterDef {
+  int count = 0;                // balls to scatter
+  double wall_margin = 0.3;     // m, from the walls
+  double min_separation = 0.2;  // m, between ball centres, and from obstacle surfaces
+  double keep_out = 1.0;        // m, radius kept free around the start pose and the origin
+  int max_attempts = 100000;    // rejection-sampling budget before giving up
+
+  void validate(const std::string& at = "scatter") const;
+};
+
+// Positions for `def.count` balls, appended after `existing` ones (which they also keep clear
+// of). Throws ConfigError when the arena cannot hold them.
+std::vector<Eigen::Vector2d> scatterBalls(const ScatterDef& def, const ArenaDef& arena,
+                                          const Pose2& start, const std::vector<BallSpawn>& existing,
+                                          Rng& rng);
+
+b2Body* createBallBody(b2World& world, const BallDef& def, BallId id, const BallSpawn& spawn);
+
+}  // namespace hil::plant
