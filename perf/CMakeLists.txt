@@ -1,1 +1,2 @@
 hil_add_program(hil_perf_plant SOURCES plant_step_bench.cpp DEPS hil::plant benchmark::benchmark)
+hil_add_program(hil_perf_sensors SOURCES sensors_bench.cpp DEPS hil::sensors benchmark::benchmark)

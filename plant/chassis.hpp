@@ -13,6 +13,7 @@
 #include "common/pose.hpp"
 #include "common/sim_time.hpp"
 #include "plant/motor.hpp"
+#include "plant/side.hpp"
 
 class b2Body;
 class b2World;
@@ -36,8 +37,6 @@ struct ChassisDef {
 
   void validate(const std::string& at = "chassis") const;
 };
-
-enum Side : int { kLeft = 0, kRight = 1 };
 
 class Chassis {
  public:

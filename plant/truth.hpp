@@ -12,6 +12,7 @@
 #include "common/sim_time.hpp"
 #include "plant/ball.hpp"
 #include "plant/events.hpp"
+#include "plant/side.hpp"
 
 namespace hil::plant {
 

@@ -39,6 +39,19 @@ target_compile_definitions(hil_plant_tests PRIVATE
   HIL_DETERMINISM_PROBE="$<TARGET_FILE:hil_determinism_probe>")
 add_dependencies(hil_plant_tests hil_determinism_probe)
 
+hil_add_test(hil_sensors_tests
+  SOURCES
+    plant/sensors/camera_test.cpp
+    plant/sensors/encoders_test.cpp
+    plant/sensors/geodesy_test.cpp
+    plant/sensors/gnss_test.cpp
+    plant/sensors/imu_test.cpp
+    plant/sensors/laser_test.cpp
+    plant/sensors/sensor_suite_test.cpp
+  DEPS hil::sensors
+  LABELS sensors)
+target_include_directories(hil_sensors_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/plant)
+
 add_test(NAME ArchitectureDependenciesPointOneWay
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/architecture_check.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(ArchitectureDependenciesPointOneWay PROPERTIES LABELS architecture)

@@ -1,0 +1,222 @@
+#include "plant/sensors/camera.hpp"
+
+#include <cmath>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "plant/plant.hpp"
+
+namespace hil::sensors {
+namespace {
+
+using namespace time_literals;
+
+constexpr double kR = 0.02;
+
+// A camera that sees exactly: no noise, misses, ghosts or distortion, unless a test adds them.
+StereoCameraDef exactCamera() {
+  StereoCameraDef d;
+  d.pixel_noise = 0.0;
+  d.miss_near = d.miss_far = 0.0;
+  d.ghost_rate = 0.0;
+  d.intrinsics.distortion = {0, 0, 0, 0, 0};
+  return d;
+}
+
+// Ground truth of a robot at the origin facing +x with balls at the given body-frame points.
+plant::Truth truthWith(const std::vector<Eigen::Vector2d>& balls) {
+  plant::Truth t;
+  t.chassis.pose = {{0.0, 0.0}, 0.0};
+  for (std::size_t i = 0; i < balls.size(); ++i)
+    t.floor.push_back({static_cast<plant::BallId>(i), balls[i], {0.0, 0.0}});
+  return t;
+}
+
+CameraFrame look(const StereoCameraDef& def, const std::vector<Eigen::Vector2d>& balls, std::uint64_t seed = 1) {
+  StereoCamera cam(def, plant::ChassisDef{}, kR);
+  Rng rng(seed);
+  return cam.sample(truthWith(balls), SimTime::zero(), rng);
+}
+
+TEST(StereoCamera, ProjectsAPointWhereThePinholeModelSays) {
+  StereoCameraDef def = exactCamera();
+  StereoCamera cam(def, plant::ChassisDef{}, kR);
+  const Eigen::Vector2d px = cam.project({0.3, -0.1, 2.0});
+  EXPECT_NEAR(px.x(), 457.0 * 0.15 + 320.0, 1e-9);
+  EXPECT_NEAR(px.y(), 457.0 * -0.05 + 240.0, 1e-9);
+
+  def.intrinsics.distortion = {-0.1, 0.01, 0.0, 0.0, 0.0};
+  StereoCamera barrel(def, plant::ChassisDef{}, kR);
+  const double x = 0.15, y = -0.05, r2 = x * x + y * y, k = 1 - 0.1 * r2 + 0.01 * r2 * r2;
+  const Eigen::Vector2d d = barrel.project({0.3, -0.1, 2.0});
+  EXPECT_NEAR(d.x(), 457.0 * x * k + 320.0, 1e-9);
+  EXPECT_NEAR(d.y(), 457.0 * y * k + 240.0, 1e-9);
+}
+
+TEST(StereoCamera, MountGeometryPutsTheOpticalAxisWhereItPoints) {
+  const StereoCameraDef def = exactCamera();
+  StereoCamera cam(def, plant::ChassisDef{}, kR);
+  const double d = 2.0, p = def.pitch;
+  const Eigen::Vector3d on_axis{def.mount.x() + d * std::cos(p), 0.0, def.height - d * std::sin(p)};
+  const Eigen::Vector3d l = cam.toCamera(on_axis, true), r = cam.toCamera(on_axis, false);
+  EXPECT_NEAR(l.x(), 0.5 * def.baseline, 1e-12);
+  EXPECT_NEAR(r.x(), -0.5 * def.baseline, 1e-12);
+  EXPECT_NEAR(l.y(), 0.0, 1e-12);
+  EXPECT_NEAR(l.z(), d, 1e-12);
+  // Left in the body frame (+y) is left in the image (smaller u).
+  EXPECT_LT(cam.toCamera(on_axis + Eigen::Vector3d{0, 0.5, 0}, true).x(), l.x());
+}
+
+TEST(StereoCamera, BearingFollowsThePapersFormulaForACentredCamera) {
+  StereoCameraDef def = exactCamera();
+  def.pitch = 0.0;
+  def.height = kR;         // ball centres on the optical axis's plane
+  def.mount = {0.25, 0.0};  // ahead of the body, so nothing hides the floor
+  const std::vector<Eigen::Vector2d> balls{{1.5, 0.0}, {2.0, 0.6}, {2.5, -0.9}, {1.2, 0.5}, {3.0, -1.5}};
+  const CameraFrame f = look(def, balls);
+  ASSERT_EQ(f.detections.size(), balls.size());
+  const double theta_max = def.intrinsics.halfFovX(), x_max = def.intrinsics.cx;
+  for (const CameraDetection& det : f.detections) {
+    const Eigen::Vector2d b = balls[det.truth_id];
+    // True bearing from the left optical centre, positive to the right as the image x runs.
+    const double truth = std::atan2(-(b.y() - 0.5 * def.baseline), b.x() - def.mount.x());
+    EXPECT_NEAR(paperBearing(det.u_left - def.intrinsics.cx, theta_max, x_max), truth, 1e-9);
+  }
+}
+
+TEST(StereoCamera, DisparityGivesTheDepth) {
+  StereoCameraDef def = exactCamera();
+  def.pitch = 0.0;
+  const CameraFrame f = look(def, {{1.0, 0.1}, {2.5, -0.4}, {4.0, 0.3}});
+  ASSERT_EQ(f.detections.size(), 3u);
+  for (const CameraDetection& d : f.detections) {
+    const double depth = def.intrinsics.fx * def.baseline / (d.u_left - d.u_right);
+    const double truth = (d.truth_id == 0 ? 1.0 : d.truth_id == 1 ? 2.5 : 4.0) - def.mount.x();
+    EXPECT_NEAR(depth, truth, 1e-9);
+    EXPECT_NEAR(d.v_left, d.v_right, 1e-9);
+  }
+}
+
+TEST(StereoCamera, BallDirectlyBehindAnotherIsNotDetected) {
+  // A camera at ball height: the ball 0.5 m behind is on the same line of sight.
+  StereoCameraDef low = exactCamera();
+  low.pitch = 0.0;
+  low.height = kR;
+  low.mount = {0.25, 0.0};
+  const CameraFrame hidden = look(low, {{1.5, 0.0}, {1.0, 0.0}});
+  ASSERT_EQ(hidden.detections.size(), 1u);
+  EXPECT_EQ(hidden.detections[0].truth_id, 1u);
+  EXPECT_EQ(look(low, {{1.5, 0.2}, {1.0, 0.0}}).detections.size(), 2u);
+
+  // From the mounted camera, looking down, only a ball right behind another is hidden.
+  const StereoCameraDef mounted = exactCamera();
+  EXPECT_EQ(look(mounted, {{1.05, 0.0}, {1.0, 0.0}}).detections.size(), 1u);
+  EXPECT_EQ(look(mounted, {{1.5, 0.0}, {1.0, 0.0}}).detections.size(), 2u);
+}
+
+TEST(StereoCamera, RobotBodyHidesBallsJustAheadOfALowRearCamera) {
+  StereoCameraDef def = exactCamera();
+  def.mount = {-0.1, 0.0};  // behind the footprint centre, looking over the body
+  const CameraFrame f = look(def, {{0.3, 0.0}, {2.0, 0.0}});
+  ASSERT_EQ(f.detections.size(), 1u);
+  EXPECT_EQ(f.detections[0].truth_id, 1u);
+}
+
+TEST(StereoCamera, FieldOfViewEdgeNeedsTheBallInBothImages) {
+  StereoCameraDef def = exactCamera();
+  def.pitch = 0.0;
+  def.height = kR;
+  def.mount = {0.25, 0.0};
+  // The right camera loses a ball on the left first: its u reaches 0 at y = -b/2 + Z·cx/fx.
+  const double z = 2.0, x = def.mount.x() + z;
+  const double edge = -0.5 * def.baseline + z * def.intrinsics.cx / def.intrinsics.fx;
+  EXPECT_EQ(look(def, {{x, edge - 0.01}}).detections.size(), 1u);
+  EXPECT_EQ(look(def, {{x, edge + 0.01}}).detections.size(), 0u);
+}
+
+TEST(StereoCamera, SeesNothingBeyondItsRange) {
+  StereoCameraDef def = exactCamera();
+  def.pitch = degToRad(5.0);
+  EXPECT_EQ(look(def, {{def.max_range - 0.2, 0.0}}).detections.size(), 1u);
+  EXPECT_EQ(look(def, {{def.max_range + 0.2, 0.0}}).detections.size(), 0u);
+}
+
+TEST(StereoCamera, PixelNoiseHasItsStandardDeviation) {
+  StereoCameraDef def = exactCamera();
+  def.pixel_noise = 0.5;
+  StereoCamera exact(exactCamera(), plant::ChassisDef{}, kR), noisy(def, plant::ChassisDef{}, kR);
+  const plant::Truth t = truthWith({{1.5, 0.1}});
+  Rng rng(3);
+  const double u0 = exact.sample(t, SimTime::zero(), rng).detections.at(0).u_left;
+  double sum = 0, sum2 = 0;
+  const int n = 4000;
+  for (int i = 0; i < n; ++i) {
+    const double e = noisy.sample(t, SimTime::zero(), rng).detections.at(0).u_left - u0;
+    sum += e;
+    sum2 += e * e;
+  }
+  EXPECT_NEAR(sum / n, 0.0, 0.03);
+  EXPECT_NEAR(std::sqrt(sum2 / n), 0.5, 0.025);
+}
+
+TEST(StereoCamera, MissesGrowWithDistance) {
+  StereoCameraDef def = exactCamera();
+  def.pitch = degToRad(10.0);
+  def.miss_near = 0.05;
+  def.miss_far = 0.6;
+  StereoCamera cam(def, plant::ChassisDef{}, kR);
+  const plant::Truth near = truthWith({{1.0, 0.0}}), far = truthWith({{4.5, 0.0}});
+  Rng rng(4);
+  int seen_near = 0, seen_far = 0;
+  const int n = 4000;
+  for (int i = 0; i < n; ++i) {
+    seen_near += !cam.sample(near, SimTime::zero(), rng).detections.empty();
+    seen_far += !cam.sample(far, SimTime::zero(), rng).detections.empty();
+  }
+  auto expected = [&](double x) {
+    const double range = std::hypot(x - def.mount.x(), def.height - kR) / def.max_range;
+    return 1.0 - (def.miss_near + (def.miss_far - def.miss_near) * range * range);
+  };
+  EXPECT_NEAR(static_cast<double>(seen_near) / n, expected(1.0), 0.02);
+  EXPECT_NEAR(static_cast<double>(seen_far) / n, expected(4.5), 0.03);
+  EXPECT_GT(seen_near, seen_far);
+}
+
+TEST(StereoCamera, GhostsAppearAtTheirRateAndNameNoBall) {
+  StereoCameraDef def = exactCamera();
+  def.ghost_rate = 0.5;
+  StereoCamera cam(def, plant::ChassisDef{}, kR);
+  const plant::Truth empty = truthWith({});
+  Rng rng(5);
+  int ghosts = 0;
+  const int n = 8000;
+  for (int i = 0; i < n; ++i)
+    for (const CameraDetection& d : cam.sample(empty, SimTime::zero(), rng).detections) {
+      ++ghosts;
+      EXPECT_EQ(d.truth_id, plant::kNoBall);
+      EXPECT_GE(d.u_right, 0.0);
+      EXPECT_LT(d.u_left, def.intrinsics.width);
+    }
+  EXPECT_NEAR(static_cast<double>(ghosts) / n, 0.5, 0.03);
+}
+
+TEST(StereoCamera, ReportsAtMostItsCapMostConfidentFirst) {
+  StereoCameraDef def = exactCamera();
+  def.max_detections = 5;
+  std::vector<Eigen::Vector2d> balls;
+  for (int i = 0; i < 30; ++i) balls.push_back({0.8 + 0.12 * i, (i % 2 ? 0.3 : -0.3) * (1 + 0.05 * i)});
+  const CameraFrame f = look(def, balls);
+  ASSERT_EQ(f.detections.size(), 5u);
+  for (std::size_t i = 1; i < f.detections.size(); ++i)
+    EXPECT_GE(f.detections[i - 1].confidence, f.detections[i].confidence);
+}
+
+TEST(StereoCamera, RejectsACameraInsideTheBody) {
+  StereoCameraDef def;
+  def.height = 0.1;
+  EXPECT_THROW(StereoCamera(def, plant::ChassisDef{}, kR), ConfigError);
+}
+
+}  // namespace
+}  // namespace hil::sensors
