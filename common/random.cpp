@@ -46,7 +46,7 @@ double Rng::uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
 __extension__ using Uint128 = unsigned __int128;
 
 std::uint64_t Rng::below(std::uint64_t n) {
-  assert(n > 0);
+  if (n == 0) return 0;
   Uint128 m = static_cast<Uint128>(next()) * n;
   auto low = static_cast<std::uint64_t>(m);
   if (low < n) {

@@ -22,7 +22,7 @@ class Rng {
   // Uniform in [0, 1), 53 random bits.
   double uniform();
   double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
-  // Uniform integer in [0, n); n must be > 0. Unbiased (Lemire's multiply-and-reject).
+  // Uniform integer in [0, n), unbiased (Lemire's multiply-and-reject); 0 when n is 0.
   std::uint64_t below(std::uint64_t n);
   // Standard normal by Box–Muller; each call consumes exactly two uniforms.
   double normal();

@@ -1,8 +1,17 @@
 #include "plant/ball_flight.hpp"
 
+#include "common/error.hpp"
 #include "common/units.hpp"
 
 namespace hil::plant {
+
+void FlightDef::validate(const std::string& at) const {
+  const Validator v(at);
+  v.check(drag_coefficient >= 0.0, "drag_coefficient", "must be >= 0", drag_coefficient);
+  v.check(air_density >= 0.0, "air_density", "must be >= 0", air_density);
+  v.check(landing_retention >= 0.0 && landing_retention <= 1.0, "landing_retention", "must be in [0, 1]",
+          landing_retention);
+}
 
 Landing simulateFlight(const Eigen::Vector3d& p0, const Eigen::Vector3d& v0, const FlightDef& def,
                        double ball_radius, double ball_mass) {

@@ -3,6 +3,8 @@
 // of the background paper 003, eqs. 12–14, without spin), from the launch point until its
 // lowest point reaches the floor.
 
+#include <string>
+
 #include <Eigen/Core>
 
 #include "common/sim_time.hpp"
@@ -13,6 +15,8 @@ struct FlightDef {
   double drag_coefficient = 0.5;  // Cd of a smooth sphere at Re ≈ 10⁴
   double air_density = 1.2;       // kg/m³, indoor air at 20 °C
   double landing_retention = 0.5; // share of the horizontal speed left after the first bounce
+
+  void validate(const std::string& at = "flight") const;
 };
 
 struct Landing {

@@ -110,6 +110,12 @@ void Chassis::applyTraction(SimTime dt) {
   body_->SetAngularVelocity(static_cast<float>(omega + lz_applied / inertia_));
 }
 
+void Chassis::wrapHeading() {
+  const float a = body_->GetAngle();
+  if (std::abs(a) > static_cast<float>(kPi))
+    body_->SetTransform(body_->GetPosition(), static_cast<float>(std::remainder(static_cast<double>(a), 2.0 * kPi)));
+}
+
 Pose2 Chassis::pose() const {
   return {fromB2(body_->GetPosition()), static_cast<double>(body_->GetAngle())};
 }

@@ -47,6 +47,9 @@ class Chassis {
   // Drives the body from the wheels: velocity change that satisfies rolling without slip and no
   // lateral motion, limited per wheel to mu * N * dt.
   void applyTraction(SimTime dt);
+  // Keeps Box2D's single-precision body angle within [-π, π]: left to grow, each step's turn is
+  // rounded ever more coarsely and the heading drifts from the integrated yaw rate.
+  void wrapHeading();
 
   Pose2 pose() const;
   Eigen::Vector2d velocity() const;  // m/s, world frame

@@ -20,7 +20,7 @@ struct ChassisDef;
 struct CollectorDef {
   double brush_width = 0.26;                 // m, across the front; a 260 mm rubber-ring roller
   double brush_reach = 0.03;                 // m, how far the brush reaches ahead of the front face
-  SimTime transit_time = SimTime::ms(300);   // s, brush → ramp → lift wheel → exit
+  SimTime transit_time = SimTime::ms(300);   // brush → ramp → lift wheel → exit onto the turntable
 
   void validate(const std::string& at = "collector") const;
 };

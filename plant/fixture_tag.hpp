@@ -8,6 +8,8 @@
 
 namespace hil::plant {
 
+static_assert(sizeof(std::uintptr_t) >= 8, "the tag packs two 32-bit halves into a pointer-sized word");
+
 enum class FixtureKind : std::uint32_t { None = 0, Wall, Obstacle, Ball, ChassisBody, Brush };
 
 struct FixtureTag {

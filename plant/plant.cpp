@@ -1,6 +1,7 @@
 #include "plant/plant.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include <box2d/b2_body.h>
@@ -66,7 +67,7 @@ void Plant::step(SimTime t, SimTime dt) {
   events_.clear();
   const SimTime t_end = t + dt;
 
-  applyCommandTimeout(t);
+  applyCommandTimeout(t, t_end);
   const double left = commanded_ ? rpmToRadPerSec(wheel_cmd_.left_rpm) : 0.0;
   const double right = commanded_ ? rpmToRadPerSec(wheel_cmd_.right_rpm) : 0.0;
   chassis_->stepMotors(left, right, dt);
@@ -77,18 +78,21 @@ void Plant::step(SimTime t, SimTime dt) {
   applyRollingResistance(dt);
   const Eigen::Vector2d v_during = chassis_->velocity();
   world_->Step(static_cast<float>(dt.toSeconds()), def_.velocity_iterations, def_.position_iterations);
+  chassis_->wrapHeading();
 
-  scanChassisContacts(t_end, v_during);
+  readChassisContacts(v_during);
+  updateCollisions(t_end);
+  captureBrushedBalls(t_end);
   runMechanisms(t_end, dt);
   landFlights(t_end);
   updateTruth(t_end, dt, v_before, w_before);
 }
 
-void Plant::applyCommandTimeout(SimTime t) {
+void Plant::applyCommandTimeout(SimTime t, SimTime t_end) {
   if (commanded_ && t - last_wheel_cmd_ > def_.chassis.command_timeout) {
     commanded_ = false;
     timed_out_ = true;
-    events_.push_back({.time = t, .kind = EventKind::WheelCommandTimeout,
+    events_.push_back({.time = t_end, .kind = EventKind::WheelCommandTimeout,
                        .where = chassis_->pose().position});
   }
 }
@@ -108,14 +112,9 @@ void Plant::applyRollingResistance(SimTime dt) {
   }
 }
 
-void Plant::scanChassisContacts(SimTime t_end, const Eigen::Vector2d& v_during) {
-  struct Touch {
-    ContactTarget target;
-    Eigen::Vector2d point;
-    double speed;
-  };
-  std::vector<Touch> touches;
-  scratch_ids_.clear();
+void Plant::readChassisContacts(const Eigen::Vector2d& v_during) {
+  touches_.clear();
+  brushed_.clear();
   for (b2ContactEdge* e = chassis_->body()->GetContactList(); e != nullptr; e = e->next) {
     b2Contact* c = e->contact;
     if (!c->IsTouching()) continue;
@@ -123,7 +122,7 @@ void Plant::scanChassisContacts(SimTime t_end, const Eigen::Vector2d& v_during) 
     FixtureTag other = FixtureTag::of(c->GetFixtureB());
     if (c->GetFixtureA()->GetBody() != chassis_->body()) std::swap(mine, other);
     if (mine.kind == FixtureKind::Brush && other.kind == FixtureKind::Ball) {
-      scratch_ids_.push_back(other.index);
+      brushed_.push_back(other.index);
     } else if (mine.kind == FixtureKind::ChassisBody &&
                (other.kind == FixtureKind::Wall || other.kind == FixtureKind::Obstacle)) {
       b2WorldManifold wm;
@@ -133,14 +132,16 @@ void Plant::scanChassisContacts(SimTime t_end, const Eigen::Vector2d& v_during) 
                                                         : ContactTarget::Kind::Obstacle;
       const Eigen::Vector2d point =
           c->GetManifold()->pointCount > 0 ? fromB2(wm.points[0]) : chassis_->pose().position;
-      touches.push_back({{kind, other.index}, point, std::abs(v_during.dot(n))});
+      touches_.push_back({{kind, other.index}, point, std::abs(v_during.dot(n))});
     }
   }
+  std::sort(touches_.begin(), touches_.end(), [](const Touch& a, const Touch& b) { return a.target < b.target; });
+  std::sort(brushed_.begin(), brushed_.end());
+}
 
-  std::sort(touches.begin(), touches.end(),
-            [](const Touch& a, const Touch& b) { return a.target < b.target; });
+void Plant::updateCollisions(SimTime t_end) {
   std::vector<ContactTarget> now;
-  for (const Touch& t : touches) {
+  for (const Touch& t : touches_) {
     if (!now.empty() && now.back() == t.target) continue;
     now.push_back(t.target);
     auto open = std::find_if(collisions_.begin(), collisions_.end(),
@@ -153,22 +154,24 @@ void Plant::scanChassisContacts(SimTime t_end, const Eigen::Vector2d& v_during) 
     events_.push_back({.time = t_end, .kind = EventKind::CollisionBegin, .target = t.target,
                        .where = t.point, .speed = t.speed});
   }
+  // A collision ends once the touch has been broken for contact_release (never in the step it touched).
   auto released = [&](const Collision& c) {
-    if (t_end - c.last_touch < def_.contact_release) return false;
+    if (c.last_touch == t_end || t_end - c.last_touch < def_.contact_release) return false;
     events_.push_back({.time = t_end, .kind = EventKind::CollisionEnd, .target = c.target,
                        .where = chassis_->pose().position});
     return true;
   };
   collisions_.erase(std::remove_if(collisions_.begin(), collisions_.end(), released), collisions_.end());
   truth_.chassis_contacts = std::move(now);
+}
 
+void Plant::captureBrushedBalls(SimTime t_end) {
+  if (mech_cmd_.brush)
+    for (BallId id : brushed_) {
+      if (!storage_.hasRoom(collector_.inTransit())) break;  // the brush pushes it instead
+      capture(id, t_end);
+    }
   truth_.storage.collector_blocked = !storage_.hasRoom(collector_.inTransit());
-  if (!mech_cmd_.brush) return;
-  std::sort(scratch_ids_.begin(), scratch_ids_.end());
-  for (BallId id : scratch_ids_) {
-    if (!storage_.hasRoom(collector_.inTransit())) break;  // the brush pushes it instead
-    capture(id, t_end);
-  }
 }
 
 void Plant::capture(BallId id, SimTime t_end) {

@@ -64,15 +64,22 @@ class Plant {
     ContactTarget target;
     SimTime last_touch;
   };
+  struct Touch {
+    ContactTarget target;
+    Eigen::Vector2d point;  // m
+    double speed;           // m/s, approach speed along the contact normal
+  };
   struct Flight {
     FlyingBall ball;
     Eigen::Vector2d landing_velocity;
   };
 
   void spawnBall(const BallSpawn& spawn);
-  void applyCommandTimeout(SimTime t);
+  void applyCommandTimeout(SimTime t, SimTime t_end);
   void applyRollingResistance(SimTime dt);
-  void scanChassisContacts(SimTime t_end, const Eigen::Vector2d& v_during);
+  void readChassisContacts(const Eigen::Vector2d& v_during);
+  void updateCollisions(SimTime t_end);
+  void captureBrushedBalls(SimTime t_end);
   void capture(BallId id, SimTime t_end);
   void runMechanisms(SimTime t_end, SimTime dt);
   void launch(const LaunchRequest& req, SimTime t_end);
@@ -95,6 +102,8 @@ class Plant {
   MechanismCommand mech_cmd_;
   Truth truth_;
   std::vector<PlantEvent> events_;
+  std::vector<Touch> touches_;   // chassis against walls/obstacles in the last step
+  std::vector<BallId> brushed_;  // balls touching the brush in the last step, by id
   std::vector<BallId> scratch_ids_;
   std::vector<LaunchRequest> scratch_launches_;
 };

@@ -20,11 +20,7 @@ void ServeDef::validate(const std::string& at) const {
   v.check(wheel_spinup > 0.0, "wheel_spinup", "must be > 0", wheel_spinup);
   v.check(min_grip_fraction >= 0.0 && min_grip_fraction <= 1.0, "min_grip_fraction",
           "must be in [0, 1]", min_grip_fraction);
-  v.check(flight.drag_coefficient >= 0.0, "flight.drag_coefficient", "must be >= 0",
-          flight.drag_coefficient);
-  v.check(flight.air_density >= 0.0, "flight.air_density", "must be >= 0", flight.air_density);
-  v.check(flight.landing_retention >= 0.0 && flight.landing_retention <= 1.0,
-          "flight.landing_retention", "must be in [0, 1]", flight.landing_retention);
+  flight.validate(v.path("flight"));
 }
 
 ServeMechanism::ServeMechanism(const ServeDef& def)

@@ -11,6 +11,7 @@
 #include <Eigen/Core>
 
 #include "common/sim_time.hpp"
+#include "common/units.hpp"
 #include "plant/ball.hpp"
 #include "plant/ball_flight.hpp"
 #include "plant/events.hpp"
@@ -23,8 +24,8 @@ struct ServeDef {
   double rate = 2.0;                          // balls/s, one per feed-rod revolution
   SimTime channel_time = SimTime::ms(150);    // from the track end up to the friction wheel
   double launch_speed = 2.5;                  // m/s at full friction-wheel speed
-  double elevation = 1.2217304763960306;      // rad (70°) above the floor: a high lob into the bin
-  double yaw = 3.141592653589793;             // rad, relative to the heading (π: out of the back)
+  double elevation = degToRad(70.0);          // rad above the floor: a high lob into the bin
+  double yaw = kPi;                           // rad, relative to the heading (π: out of the back)
   Eigen::Vector2d exit_offset{-0.10, 0.0};    // m, launch point in the body frame
   double exit_height = 0.30;                  // m, launch point above the floor
   double wheel_spinup = 0.3;                  // s, friction-wheel time constant

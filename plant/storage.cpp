@@ -34,7 +34,7 @@ void Storage::step(SimTime now, SimTime dt, bool turntable_on, std::vector<Plant
     notch_phase_ += dt;
     while (notch_phase_ >= notch_interval_) {
       notch_phase_ -= notch_interval_;
-      const bool entry_clear = track_.empty() || track_.back().s >= 3.0 * radius_;
+      const bool entry_clear = track_.empty() || track_.back().s >= 3.0 * radius_ - 1e-9;  // 1e-9: rounding
       if (!turntable_.empty() && inTrack() < def_.track_capacity && entry_clear) {
         track_.push_back({turntable_.front(), radius_});
         events.push_back({.time = now, .kind = EventKind::BallStored, .ball = turntable_.front()});

@@ -35,6 +35,7 @@ void StereoCameraDef::validate(const std::string& at) const {
 
 StereoCamera::StereoCamera(const StereoCameraDef& def, const plant::ChassisDef& chassis, double ball_radius)
     : def_(def), chassis_(chassis), ball_radius_(ball_radius) {
+  def.validate();
   const double front = chassis.footprint_offset + 0.5 * chassis.length;
   const double back = chassis.footprint_offset - 0.5 * chassis.length;
   const bool over_body = def.height > def.body_height;
@@ -98,8 +99,11 @@ bool StereoCamera::hiddenByBody(const Eigen::Vector3d& ball, bool left) const {
 
 void StereoCamera::findVisible(const plant::Truth& truth, std::vector<Candidate>& out) const {
   const Pose2& pose = truth.chassis.pose;
-  const double tan_x = 1.3 * std::tan(def_.intrinsics.halfFovX());
-  const double tan_y = 1.3 * def_.intrinsics.cy / def_.intrinsics.fy;
+  // A generous cone around the image (either side of an off-centre principal point); the exact
+  // test is on the projected pixel.
+  const CameraIntrinsics& in = def_.intrinsics;
+  const double tan_x = 1.3 * std::max(in.cx, in.width - in.cx) / in.fx;
+  const double tan_y = 1.3 * std::max(in.cy, in.height - in.cy) / in.fy;
   auto inView = [&](const Eigen::Vector3d& p) {
     return p.z() > 0.05 && p.norm() <= def_.max_range && std::abs(p.x()) < tan_x * p.z() &&
            std::abs(p.y()) < tan_y * p.z();

@@ -28,7 +28,7 @@ struct EncoderSample {
 
 class Encoders {
  public:
-  explicit Encoders(const EncoderDef& def) : def_(def) {}
+  explicit Encoders(const EncoderDef& def) : def_(def) { def.validate(); }
   EncoderSample sample(const plant::Truth& truth, SimTime t, Rng& rng);
   const EncoderDef& def() const { return def_; }
 

@@ -19,8 +19,8 @@ inline constexpr double kE2 = kF * (2.0 - kF);           // first eccentricity s
 }  // namespace wgs84
 
 Eigen::Vector3d geodeticToEcef(const Geodetic& g);
-// Bowring's initial guess refined by Newton iterations on the latitude: below 1e-9 m anywhere
-// near the Earth's surface.
+// Fixed-point iteration on the latitude (5 rounds, from the spherical guess): below 1e-9 m
+// anywhere near the Earth's surface.
 Geodetic ecefToGeodetic(const Eigen::Vector3d& ecef);
 
 class LocalTangentPlane {

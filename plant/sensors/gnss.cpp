@@ -25,7 +25,9 @@ Gnss::Gnss(const GnssDef& def)
       plane_(def.origin),
       bias_east_(def.bias_sigma, def.bias_tau),
       bias_north_(def.bias_sigma, def.bias_tau),
-      satellites_(def.satellites) {}
+      satellites_(def.satellites) {
+  def.validate();
+}
 
 GnssFix Gnss::sample(const plant::Truth& truth, SimTime t, Rng& rng) {
   if (!started_) {

@@ -23,8 +23,9 @@ void ImuDef::validate(const std::string& at) const {
 }
 
 double magneticHeading(double enu_yaw, double declination) {
-  const double h = std::fmod(0.5 * kPi - enu_yaw - declination, 2.0 * kPi);
-  return h < 0.0 ? h + 2.0 * kPi : h;
+  double h = std::fmod(0.5 * kPi - enu_yaw - declination, 2.0 * kPi);
+  if (h < 0.0) h += 2.0 * kPi;
+  return h >= 2.0 * kPi ? 0.0 : h;  // -tiny + 2π rounds to 2π
 }
 
 Imu::Imu(const ImuDef& def)
@@ -32,7 +33,9 @@ Imu::Imu(const ImuDef& def)
       accel_bias_{{def.accel_bias_sigma, def.accel_bias_tau}, {def.accel_bias_sigma, def.accel_bias_tau},
                   {def.accel_bias_sigma, def.accel_bias_tau}},
       gyro_bias_{{def.gyro_bias_sigma, def.gyro_bias_tau}, {def.gyro_bias_sigma, def.gyro_bias_tau},
-                 {def.gyro_bias_sigma, def.gyro_bias_tau}} {}
+                 {def.gyro_bias_sigma, def.gyro_bias_tau}} {
+  def.validate();
+}
 
 ImuSample Imu::sample(const plant::Truth& truth, SimTime t, Rng& rng) {
   if (!started_) {

@@ -36,7 +36,7 @@ struct LaserSample {
 
 class Laser {
  public:
-  Laser(const LaserDef& def, TrackLaser which) : def_(def), which_(which) {}
+  Laser(const LaserDef& def, TrackLaser which) : def_(def), which_(which) { def.validate(); }
   LaserSample sample(const plant::Truth& truth, SimTime t, Rng& rng);
   const LaserDef& def() const { return def_; }
 

@@ -1,8 +1,12 @@
 #pragma once
-// A periodic sampling schedule on the nominal grid phase + k·period. A sample is taken at the
-// first plant time at or after each grid point (so with 1 ms steps a 30 Hz camera alternates
-// 33 and 34 ms intervals but never drifts), and published `latency` after it is taken.
+// A periodic sampling schedule on the grid phase + round(k · 1 s / rate). A sample is taken at
+// the first plant time at or after each grid point (so with 1 ms steps a 30 Hz camera alternates
+// 33 and 34 ms intervals) and published `latency` after it is taken. Grid points are computed
+// from k, never accumulated, so the rate does not drift. A plant step longer than the period
+// skips grid points: the sensor then samples once per step.
 
+#include <cmath>
+#include <cstdint>
 #include <string>
 
 #include "common/error.hpp"
@@ -15,7 +19,6 @@ struct RateDef {
   SimTime latency;                // from validity to publication
   SimTime phase;                  // offset of the first sample from t = 0
 
-  SimTime period() const { return SimTime::seconds(1.0 / rate_hz); }
   void validate(const std::string& at) const {
     const Validator v(at);
     v.check(rate_hz > 0.0 && rate_hz <= 100000.0, "rate_hz", "must be in (0, 100000]", rate_hz);
@@ -26,21 +29,22 @@ struct RateDef {
 
 class Schedule {
  public:
-  explicit Schedule(const RateDef& def) : period_(def.period()), latency_(def.latency), next_(def.phase) {}
+  explicit Schedule(const RateDef& def) : rate_hz_(def.rate_hz), phase_(def.phase), latency_(def.latency) {}
 
   // Whether a sample is due at plant time t; if so, moves past every grid point up to t.
   bool take(SimTime t) {
-    if (t < next_) return false;
-    next_ += period_ * ((t - next_) / period_ + 1);
+    if (t < next()) return false;
+    while (next() <= t) ++k_;
     return true;
   }
-  SimTime next() const { return next_; }
+  SimTime next() const { return phase_ + SimTime::us(std::llround(static_cast<double>(k_) * 1e6 / rate_hz_)); }
   SimTime latency() const { return latency_; }
 
  private:
-  SimTime period_;
+  double rate_hz_;
+  SimTime phase_;
   SimTime latency_;
-  SimTime next_;
+  std::int64_t k_ = 0;  // index of the next grid point
 };
 
 }  // namespace hil::sensors

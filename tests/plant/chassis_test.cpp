@@ -52,6 +52,20 @@ TEST(Chassis, TurnsInPlaceWithOppositeWheels) {
   EXPECT_NEAR(t.velocity.norm(), 0.0, 1e-4);
 }
 
+TEST(Chassis, HeadingFollowsTheYawRateOverLongRotations) {
+  Plant plant(emptyArena(), 1);
+  double turned = 0.0, integrated = 0.0, prev = plant.truth().chassis.pose.heading;
+  drive(plant, wheelsFor(plant.def().chassis, 0.0, 0.5), 600_s, [&](const Plant& p) {
+    const double h = p.truth().chassis.pose.heading;
+    turned += wrapAngle(h - prev);
+    prev = h;
+    integrated += p.truth().chassis.yaw_rate * 1e-3;
+    EXPECT_LE(std::abs(h), kPi + 1e-6);
+  });
+  EXPECT_GT(integrated, 290.0);  // about 48 turns
+  EXPECT_NEAR(turned / integrated, 1.0, 1e-4);
+}
+
 TEST(Chassis, CommandedArcHasRadiusVOverOmega) {
   for (const auto& [v, w] : {std::pair{0.5, 0.5}, std::pair{0.4, -0.8}, std::pair{0.3, 0.1}}) {
     Plant plant(emptyArena(), 1);
@@ -93,7 +107,7 @@ TEST(Chassis, WheelsStopWhenCommandsStopArriving) {
   }
   EXPECT_EQ(timeouts, 1);
   EXPECT_GT(timeout_at - last_cmd, c.command_timeout);
-  EXPECT_LE(timeout_at - last_cmd, c.command_timeout + 1_ms);
+  EXPECT_LE(timeout_at - last_cmd, c.command_timeout + 2_ms);  // noticed at a step start, stamped at its end
   EXPECT_TRUE(plant.truth().wheel_command_timed_out);
   EXPECT_EQ(plant.truth().wheels[kLeft].target, 0.0);
   EXPECT_NEAR(plant.truth().chassis.velocity.norm(), 0.0, 1e-3);
@@ -159,6 +173,20 @@ TEST(Chassis, HittingAWallIsReportedAndTheWheelsSlipAgainstIt) {
         [&](const Plant& p) { ends += testing::countEvents(p, EventKind::CollisionEnd); });
   EXPECT_EQ(ends, 1);
   EXPECT_TRUE(plant.truth().chassis_contacts.empty());
+}
+
+TEST(Chassis, PushingAWallIsOneCollisionEvenWithoutAReleaseTime) {
+  PlantDef def = emptyArena();
+  def.start = {{0.0, 4.5}, 0.5 * kPi};
+  def.contact_release = 0_ms;
+  Plant plant(def, 1);
+  int begins = 0, ends = 0;
+  drive(plant, wheelsFor(def.chassis, 0.5, 0.0), 3_s, [&](const Plant& p) {
+    begins += testing::countEvents(p, EventKind::CollisionBegin);
+    ends += testing::countEvents(p, EventKind::CollisionEnd);
+  });
+  EXPECT_LE(begins, 2);  // the bumper may bounce once
+  EXPECT_EQ(begins - ends, 1);
 }
 
 TEST(Chassis, HittingAnObstacleNamesIt) {

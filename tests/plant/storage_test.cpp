@@ -91,6 +91,20 @@ TEST(Storage, StartLaserReadsFullAtCapacity) {
   EXPECT_NEAR(s.front(), rig.storage.trackLength() - kR, 1e-9);
 }
 
+TEST(Storage, FillsCompletelyWithoutAStartGap) {
+  for (double r : {0.019, 0.02, 0.0201}) {
+    StorageDef def;
+    def.start_gap = 0.0;
+    Storage storage(def, r);
+    std::vector<PlantEvent> events;
+    for (BallId id = 0; id < 8; ++id) storage.receive(id);
+    SimTime now;
+    for (int i = 0; i < 8000; ++i) storage.step(now += 1_ms, 1_ms, true, events);
+    EXPECT_EQ(storage.inTrack(), 8) << "r=" << r;
+    EXPECT_NEAR(storage.startDistance(), 0.0, 1e-9) << "r=" << r;
+  }
+}
+
 TEST(Storage, RoomCountsBallsStillOnTheRamp) {
   Rig rig;
   EXPECT_TRUE(rig.storage.hasRoom(3));

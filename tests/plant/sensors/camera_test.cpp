@@ -135,6 +135,20 @@ TEST(StereoCamera, FieldOfViewEdgeNeedsTheBallInBothImages) {
   EXPECT_EQ(look(def, {{x, edge + 0.01}}).detections.size(), 0u);
 }
 
+TEST(StereoCamera, SeesBallsAnywhereInTheImageWithAnOffCentrePrincipalPoint) {
+  StereoCameraDef def = exactCamera();
+  def.pitch = 0.0;
+  def.height = kR;
+  def.mount = {0.25, 0.0};
+  def.intrinsics.cx = 200.0;  // the image reaches 440 px right of the principal point
+  // A ball to the right of the axis at u ≈ 527 in both images.
+  const double z = 2.0, u = 527.0;
+  const double y = -(u - def.intrinsics.cx) / def.intrinsics.fx * z;
+  const CameraFrame f = look(def, {{def.mount.x() + z, y}});
+  ASSERT_EQ(f.detections.size(), 1u);
+  EXPECT_NEAR(f.detections[0].u_left, u + def.intrinsics.fx * 0.5 * def.baseline / z, 1e-6);
+}
+
 TEST(StereoCamera, SeesNothingBeyondItsRange) {
   StereoCameraDef def = exactCamera();
   def.pitch = degToRad(5.0);

@@ -34,6 +34,15 @@ TEST(Encoders, QuantiseDownToWholeCounts) {
   EXPECT_EQ(s.right, -1);
 }
 
+TEST(Encoders, WrapLikeA32BitCounter) {
+  Encoders enc(EncoderDef{});
+  plant::Truth t;
+  const double count = 2 * kPi / 1320;
+  t.wheels[plant::kLeft].angle = (2147483647.0 + 10.5) * count;  // INT32_MAX + 10 counts
+  Rng rng(1);
+  EXPECT_EQ(enc.sample(t, SimTime::zero(), rng).left, -2147483648 + 9);  // INT32_MAX + 1 wraps to INT32_MIN
+}
+
 TEST(Encoders, SlippingWheelsCountMoreThanTheGroundMoved) {
   plant::PlantDef def = plant::testing::emptyArena();
   def.chassis.traction_mu = 0.05;

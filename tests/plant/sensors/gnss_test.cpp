@@ -76,9 +76,24 @@ TEST(Gnss, ReportsFixQualityAndSatellites) {
     EXPECT_EQ(f.quality, def.quality);
     EXPECT_GE(f.satellites, def.satellites - 3);
     EXPECT_LE(f.satellites, def.satellites + 3);
-    EXPECT_GT(f.hdop, 0.0);
     EXPECT_EQ(f.stamp.published - f.stamp.valid, def.rate.latency);
   }
+}
+
+TEST(Gnss, HdopGrowsAsSatellitesAreLostAndNoFixHasNone) {
+  GnssDef def;
+  Gnss gnss(def);
+  Rng rng(2);
+  plant::Truth truth;
+  for (int i = 0; i < 3000; ++i) {
+    const GnssFix f = gnss.sample(truth, SimTime::ms(100) * i, rng);
+    EXPECT_NEAR(f.hdop, def.hdop * def.satellites / f.satellites, 1e-12);
+  }
+  def.quality = FixQuality::NoFix;
+  Gnss lost(def);
+  const GnssFix f = lost.sample(truth, SimTime::zero(), rng);
+  EXPECT_EQ(f.quality, FixQuality::NoFix);
+  EXPECT_EQ(f.satellites, 0);
 }
 
 TEST(Gnss, AntennaOffsetMovesWithTheHeading) {

@@ -1,6 +1,7 @@
 #include "plant/sensors/sensor_suite.hpp"
 
 #include <map>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -39,15 +40,27 @@ std::vector<SensorSample> run(const SensorSuiteDef& sdef, SimTime duration, std:
 }
 
 TEST(SensorSuite, RatesAndLatenciesAreExactInSimTime) {
-  const SensorSuiteDef def;
+  SensorSuiteDef def;
+  def.end_laser.rate = {.rate_hz = 50.0, .latency = 30_ms, .phase = 7_ms};  // differs from the start laser
   const auto samples = run(def, 10_s + 200_ms);  // every latency has elapsed for the first 10 s
-  std::map<std::size_t, int> in_10s;
+  std::map<std::string, int> in_10s;
   SimTime last_published;
   for (const SensorSample& s : samples) {
     const SampleStamp& st = stampOf(s);
     EXPECT_GE(st.published, last_published);  // publish-time order
     last_published = st.published;
-    if (st.valid < 10_s) ++in_10s[s.index()];
+    const std::string name = std::visit(
+        [](const auto& x) -> std::string {
+          using T = std::decay_t<decltype(x)>;
+          if constexpr (std::is_same_v<T, CameraFrame>) return "camera";
+          if constexpr (std::is_same_v<T, GnssFix>) return "gnss";
+          if constexpr (std::is_same_v<T, EncoderSample>) return "encoders";
+          if constexpr (std::is_same_v<T, ImuSample>) return "imu";
+          if constexpr (std::is_same_v<T, LaserSample>) return x.which == TrackLaser::Start ? "start" : "end";
+          return "?";
+        },
+        s);
+    if (st.valid < 10_s) ++in_10s[name];
     const SimTime latency = std::visit(
         [&](const auto& x) -> SimTime {
           using T = std::decay_t<decltype(x)>;
@@ -55,16 +68,29 @@ TEST(SensorSuite, RatesAndLatenciesAreExactInSimTime) {
           if constexpr (std::is_same_v<T, GnssFix>) return def.gnss.rate.latency;
           if constexpr (std::is_same_v<T, EncoderSample>) return def.encoders.rate.latency;
           if constexpr (std::is_same_v<T, ImuSample>) return def.imu.rate.latency;
-          return def.start_laser.rate.latency;
+          if constexpr (std::is_same_v<T, LaserSample>)
+            return x.which == TrackLaser::Start ? def.start_laser.rate.latency : def.end_laser.rate.latency;
+          return SimTime::max();
         },
         s);
     EXPECT_EQ(st.published - st.valid, latency);
   }
-  EXPECT_EQ(in_10s[0], 300);   // camera, 30 Hz
-  EXPECT_EQ(in_10s[1], 100);   // GNSS, 10 Hz
-  EXPECT_EQ(in_10s[2], 2000);  // encoders, 200 Hz
-  EXPECT_EQ(in_10s[3], 2000);  // IMU, 200 Hz
-  EXPECT_EQ(in_10s[4], 1000);  // two lasers, 50 Hz each
+  EXPECT_EQ(in_10s["camera"], 300);
+  EXPECT_EQ(in_10s["gnss"], 100);
+  EXPECT_EQ(in_10s["encoders"], 2000);
+  EXPECT_EQ(in_10s["imu"], 2000);
+  EXPECT_EQ(in_10s["start"], 500);
+  EXPECT_EQ(in_10s["end"], 500);
+  EXPECT_EQ(in_10s.size(), 6u);
+}
+
+TEST(Schedule, KeepsItsRateOverAnHour) {
+  for (double rate : {30.0, 7.0, 200.0}) {
+    Schedule s(RateDef{.rate_hz = rate});
+    std::int64_t taken = 0;
+    for (SimTime t; t < SimTime::s(3600); t += 1_ms) taken += s.take(t);
+    EXPECT_EQ(taken, static_cast<std::int64_t>(rate * 3600)) << rate << " Hz";
+  }
 }
 
 TEST(SensorSuite, CameraFramesFollowTheNominalGridWithoutDrift) {
@@ -73,8 +99,8 @@ TEST(SensorSuite, CameraFramesFollowTheNominalGridWithoutDrift) {
   for (const SensorSample& s : samples)
     if (const auto* f = std::get_if<CameraFrame>(&s)) {
       EXPECT_EQ(f->stamp.seq, k);
-      // Taken at the first 1 ms step at or after k/30 s.
-      const SimTime grid = SimTime::seconds(1.0 / 30.0) * k;
+      // Taken at the first 1 ms step at or after k/30 s (rounded to the µs).
+      const SimTime grid = SimTime::us((k * 1'000'000 + 15) / 30);
       EXPECT_GE(f->stamp.valid, grid);
       EXPECT_LT(f->stamp.valid, grid + 1_ms);
       ++k;
