@@ -22,6 +22,7 @@ include(cmake/HilModule.cmake)
 add_subdirectory(common)
 add_subdirectory(plant)
 add_subdirectory(plant/sensors)
+add_subdirectory(firmware_iface)
 
 add_subdirectory(tools)
 if(HIL_BUILD_PERF)

@@ -52,6 +52,15 @@ hil_add_test(hil_sensors_tests
   LABELS sensors)
 target_include_directories(hil_sensors_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/plant)
 
+hil_add_test(hil_firmware_iface_tests
+  SOURCES
+    firmware_iface/bus_load_test.cpp
+    firmware_iface/catalogue_test.cpp
+    firmware_iface/dbc_parser_test.cpp
+    firmware_iface/signal_codec_test.cpp
+  DEPS hil::firmware_iface
+  LABELS firmware_iface)
+
 add_test(NAME ArchitectureDependenciesPointOneWay
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/architecture_check.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(ArchitectureDependenciesPointOneWay PROPERTIES LABELS architecture)

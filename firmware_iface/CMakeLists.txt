@@ -1,0 +1,21 @@
+find_package(yaml-cpp REQUIRED)
+
+# Embed robot.dbc so the bench needs no data files at run time.
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/robot.dbc HIL_ROBOT_DBC)
+configure_file(robot_dbc.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/robot_dbc.cpp @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS robot.dbc)
+
+hil_add_module(firmware_iface
+  SOURCES
+    bench_signals.cpp
+    bus_load.cpp
+    can_frame.cpp
+    catalogue.cpp
+    dbc.cpp
+    dbc_lexer.cpp
+    dbc_parser.cpp
+    signal_codec.cpp
+    signal_map.cpp
+    ${CMAKE_CURRENT_BINARY_DIR}/robot_dbc.cpp
+  PUBLIC_DEPS hil::common
+  PRIVATE_DEPS yaml-cpp)

@@ -1,0 +1,34 @@
+#pragma once
+// A CAN or CAN FD frame as the bench handles it: what SocketCAN's can_frame/canfd_frame carry,
+// without the kernel's layout (transports convert at their boundary).
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace hil::fwif {
+
+struct CanFrame {
+  std::uint32_t id = 0;     // 11-bit, or 29-bit when extended
+  bool extended = false;
+  bool rtr = false;         // remote request (classic CAN only)
+  bool fd = false;          // CAN FD frame
+  bool brs = false;         // FD bit-rate switch
+  std::uint8_t len = 0;     // payload bytes: 0–8, or an FD length up to 64
+  std::array<std::uint8_t, 64> data{};
+
+  bool operator==(const CanFrame& o) const;
+};
+
+// Whether len is a length a frame of this kind can have (FD: 0–8, 12, 16, 20, 24, 32, 48, 64).
+bool validLength(std::uint8_t len, bool fd);
+// The FD data-length code for a byte count (rounds up to the next FD length).
+std::uint8_t fdLengthFor(std::size_t bytes);
+
+// candump's compact form: "123#DEADBEEF", "12345678#00", "123#R", "123##1AABB" (FD, flags nibble).
+std::string toCandump(const CanFrame& f);
+std::optional<CanFrame> fromCandump(std::string_view text);
+
+}  // namespace hil::fwif

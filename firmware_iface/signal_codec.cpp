@@ -1,0 +1,141 @@
+#include "firmware_iface/signal_codec.hpp"
+
+#include <bit>
+#include <cmath>
+#include <limits>
+
+namespace hil::fwif {
+
+static std::uint64_t maskOf(int length) { return length >= 64 ? ~0ULL : (1ULL << length) - 1; }
+
+SignalCodec::SignalCodec(const Message& message) : message_(&message) {
+  const Signal* mux = message.multiplexor();
+  const int mux_index = mux != nullptr ? message.signalIndex(mux->name) : -1;
+  for (const Signal& s : message.signals) {
+    Layout l{};
+    l.length = s.length;
+    l.motorola = s.order == ByteOrder::Motorola;
+    // Motorola: sequential big-endian index of the MSB, then of the LSB len-1 bits later.
+    l.lsb = l.motorola ? (s.start_bit / 8) * 8 + (7 - s.start_bit % 8) + s.length - 1 : s.start_bit;
+    l.is_signed = s.is_signed;
+    l.type = s.type;
+    l.factor = s.factor;
+    l.offset = s.offset;
+    if (s.is_signed) {
+      l.raw_min = s.length >= 64 ? std::numeric_limits<std::int64_t>::min() : -(std::int64_t{1} << (s.length - 1));
+      l.raw_max = s.length >= 64 ? std::numeric_limits<std::int64_t>::max() : (std::int64_t{1} << (s.length - 1)) - 1;
+    } else {
+      l.raw_min = 0;
+      l.raw_max = s.length >= 63 ? std::numeric_limits<std::int64_t>::max() : (std::int64_t{1} << s.length) - 1;
+    }
+    l.mux_source = s.mux_value ? mux_index : -1;
+    l.mux_value = s.mux_value.value_or(0);
+    layout_.push_back(l);
+  }
+}
+
+// Bit b of the payload: Intel counts b = 8·byte + bit; Motorola counts b = 8·byte + (7 − bit).
+static int bitAt(const CanFrame& f, int b, bool motorola) {
+  const int byte = b / 8, bit = motorola ? 7 - b % 8 : b % 8;
+  return (f.data[static_cast<std::size_t>(byte)] >> bit) & 1;
+}
+
+std::uint64_t SignalCodec::extract(const CanFrame& f, const Layout& l) const {
+  if (message_->dlc <= 8) {  // fast path: the payload as one 64-bit word
+    std::uint64_t w = 0;
+    for (std::size_t i = 0; i < 8 && i < f.len; ++i)
+      w |= static_cast<std::uint64_t>(f.data[i]) << (l.motorola ? 56 - 8 * i : 8 * i);
+    return (l.motorola ? w >> (63 - l.lsb) : w >> l.lsb) & maskOf(l.length);
+  }
+  std::uint64_t v = 0;
+  for (int k = 0; k < l.length; ++k) {  // k-th bit from the least significant
+    const int b = l.motorola ? l.lsb - k : l.lsb + k;
+    if (b / 8 < f.len) v |= static_cast<std::uint64_t>(bitAt(f, b, l.motorola)) << k;
+  }
+  return v;
+}
+
+void SignalCodec::insert(CanFrame& f, const Layout& l, std::uint64_t bits) const {
+  for (int k = 0; k < l.length; ++k) {
+    const int b = l.motorola ? l.lsb - k : l.lsb + k;
+    const int byte = b / 8, bit = l.motorola ? 7 - b % 8 : b % 8;
+    auto& d = f.data[static_cast<std::size_t>(byte)];
+    d = static_cast<std::uint8_t>((d & ~(1u << bit)) | (((bits >> k) & 1u) << bit));
+  }
+}
+
+std::uint64_t SignalCodec::toBits(const Layout& l, double physical, bool& saturated) const {
+  const double scaled = std::isfinite(physical) ? (physical - l.offset) / l.factor : 0.0;
+  if (l.type == ValueType::Float32) return std::bit_cast<std::uint32_t>(static_cast<float>(scaled));
+  if (l.type == ValueType::Float64) return std::bit_cast<std::uint64_t>(scaled);
+  const double rounded = std::round(scaled);
+  std::int64_t raw;
+  if (rounded <= static_cast<double>(l.raw_min)) {
+    raw = l.raw_min;
+    saturated = rounded < static_cast<double>(l.raw_min);
+  } else if (rounded >= static_cast<double>(l.raw_max)) {
+    raw = l.raw_max;
+    saturated = rounded > static_cast<double>(l.raw_max);
+  } else {
+    raw = static_cast<std::int64_t>(rounded);
+  }
+  return static_cast<std::uint64_t>(raw) & maskOf(l.length);
+}
+
+double SignalCodec::fromBits(const Layout& l, std::uint64_t bits) const {
+  if (l.type == ValueType::Float32)
+    return static_cast<double>(std::bit_cast<float>(static_cast<std::uint32_t>(bits))) * l.factor + l.offset;
+  if (l.type == ValueType::Float64) return std::bit_cast<double>(bits) * l.factor + l.offset;
+  std::int64_t raw = static_cast<std::int64_t>(bits);
+  if (l.is_signed && l.length < 64 && ((bits >> (l.length - 1)) & 1u)) raw = static_cast<std::int64_t>(bits | ~maskOf(l.length));
+  return static_cast<double>(raw) * l.factor + l.offset;
+}
+
+int SignalCodec::encode(std::span<const double> physical, CanFrame& out) const {
+  out = CanFrame{};
+  out.id = message_->id;
+  out.extended = message_->extended;
+  out.len = static_cast<std::uint8_t>(message_->dlc);
+  out.fd = message_->dlc > 8;
+  int saturated = 0;
+  std::uint64_t le = 0, be = 0;
+  for (std::size_t i = 0; i < layout_.size() && i < physical.size(); ++i) {
+    const Layout& l = layout_[i];
+    if (l.mux_source >= 0 && std::llround(physical[static_cast<std::size_t>(l.mux_source)]) != l.mux_value) continue;
+    bool sat = false;
+    const std::uint64_t bits = toBits(l, physical[i], sat);
+    saturated += sat;
+    if (message_->dlc > 8) {
+      insert(out, l, bits);
+    } else if (l.motorola) {
+      be |= bits << (63 - l.lsb);
+    } else {
+      le |= bits << l.lsb;
+    }
+  }
+  if (message_->dlc <= 8)
+    for (std::size_t i = 0; i < 8; ++i)
+      out.data[i] = static_cast<std::uint8_t>((le >> (8 * i)) | (be >> (56 - 8 * i)));
+  return saturated;
+}
+
+std::int64_t SignalCodec::raw(const CanFrame& in, std::size_t signal) const {
+  const Layout& l = layout_[signal];
+  const std::uint64_t bits = extract(in, l);
+  if (l.is_signed && l.length < 64 && ((bits >> (l.length - 1)) & 1u))
+    return static_cast<std::int64_t>(bits | ~maskOf(l.length));
+  return static_cast<std::int64_t>(bits);
+}
+
+double SignalCodec::physical(const CanFrame& in, std::size_t signal) const {
+  const Layout& l = layout_[signal];
+  if (l.mux_source >= 0 && raw(in, static_cast<std::size_t>(l.mux_source)) != l.mux_value)
+    return std::numeric_limits<double>::quiet_NaN();
+  return fromBits(l, extract(in, l));
+}
+
+void SignalCodec::decode(const CanFrame& in, std::span<double> out) const {
+  for (std::size_t i = 0; i < layout_.size() && i < out.size(); ++i) out[i] = physical(in, i);
+}
+
+}  // namespace hil::fwif
