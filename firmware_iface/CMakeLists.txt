@@ -14,6 +14,16 @@ hil_add_module(firmware_iface
     dbc.cpp
     dbc_lexer.cpp
     dbc_parser.cpp
+    inproc_transport.cpp
+    kernel_frame.cpp
+    link_url.cpp
+    posix_io.cpp
+    serial_port.cpp
+    slcan.cpp
+    slcan_transport.cpp
+    socketcan_transport.cpp
+    transport.cpp
+    unix_transport.cpp
     signal_codec.cpp
     signal_map.cpp
     ${CMAKE_CURRENT_BINARY_DIR}/robot_dbc.cpp

@@ -58,7 +58,9 @@ hil_add_test(hil_firmware_iface_tests
     firmware_iface/catalogue_test.cpp
     firmware_iface/dbc_parser_test.cpp
     firmware_iface/signal_codec_test.cpp
-  DEPS hil::firmware_iface
+    firmware_iface/slcan_test.cpp
+    firmware_iface/transport_contract_test.cpp
+  DEPS hil::firmware_iface util
   LABELS firmware_iface)
 
 add_test(NAME ArchitectureDependenciesPointOneWay

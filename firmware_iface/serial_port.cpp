@@ -1,0 +1,60 @@
+#include "firmware_iface/serial_port.hpp"
+
+#include <cerrno>
+#include <cstring>
+
+#include <fcntl.h>
+#include <termios.h>
+#include <unistd.h>
+
+#include "firmware_iface/transport.hpp"
+
+namespace hil::fwif {
+
+static speed_t speedFor(long baud) {
+  switch (baud) {
+    case 9600: return B9600;
+    case 19200: return B19200;
+    case 38400: return B38400;
+    case 57600: return B57600;
+    case 115200: return B115200;
+    case 230400: return B230400;
+    case 460800: return B460800;
+    case 500000: return B500000;
+    case 921600: return B921600;
+    case 1000000: return B1000000;
+    case 2000000: return B2000000;
+    case 3000000: return B3000000;
+    case 4000000: return B4000000;
+    default: return B0;
+  }
+}
+
+int openSerialPort(const std::string& path, long baud) {
+  const speed_t speed = speedFor(baud);
+  if (speed == B0) throw TransportError("slcan://" + path + ": unsupported baud rate " + std::to_string(baud));
+  const int fd = ::open(path.c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) throw TransportError("slcan://" + path + ": open: " + std::strerror(errno));
+  termios t{};
+  if (!::isatty(fd) || ::tcgetattr(fd, &t) != 0) {
+    ::close(fd);
+    throw TransportError("slcan://" + path + ": not a serial device or pty");
+  }
+  ::cfmakeraw(&t);
+  t.c_cflag |= CLOCAL | CREAD | CS8;
+  t.c_cflag &= ~static_cast<tcflag_t>(CSTOPB | PARENB | CRTSCTS);
+  t.c_iflag &= ~static_cast<tcflag_t>(IXON | IXOFF | IXANY);
+  t.c_cc[VMIN] = 0;
+  t.c_cc[VTIME] = 0;
+  ::cfsetispeed(&t, speed);
+  ::cfsetospeed(&t, speed);
+  if (::tcsetattr(fd, TCSANOW, &t) != 0) {
+    const int err = errno;
+    ::close(fd);
+    throw TransportError("slcan://" + path + ": tcsetattr: " + std::strerror(err));
+  }
+  ::tcflush(fd, TCIOFLUSH);
+  return fd;
+}
+
+}  // namespace hil::fwif

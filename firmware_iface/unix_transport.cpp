@@ -1,0 +1,135 @@
+#include "firmware_iface/unix_transport.hpp"
+
+#include <array>
+#include <cerrno>
+#include <cstring>
+#include <thread>
+
+#include <sys/socket.h>
+#include <sys/un.h>
+#include <unistd.h>
+
+#include "firmware_iface/kernel_frame.hpp"
+#include "firmware_iface/posix_io.hpp"
+
+namespace hil::fwif {
+
+static sockaddr_un address(const std::string& path) {
+  sockaddr_un a{};
+  a.sun_family = AF_UNIX;
+  if (path.size() >= sizeof a.sun_path) throw TransportError("unix://" + path + ": path longer than " +
+                                                             std::to_string(sizeof a.sun_path - 1) + " bytes");
+  std::memcpy(a.sun_path, path.c_str(), path.size() + 1);
+  return a;
+}
+
+static void setSendTimeout(int fd, std::chrono::milliseconds t) {
+  timeval tv{static_cast<time_t>(t.count() / 1000), static_cast<suseconds_t>((t.count() % 1000) * 1000)};
+  setsockopt(fd, SOL_SOCKET, SO_SNDTIMEO, &tv, sizeof tv);
+}
+
+UnixTransport::UnixTransport(int fd, std::string url, std::chrono::milliseconds send_timeout)
+    : fd_(fd), url_(std::move(url)) {
+  setSendTimeout(fd_, send_timeout);
+}
+
+UnixTransport::~UnixTransport() { posix::closeFd(fd_); }
+
+std::unique_ptr<UnixTransport> UnixTransport::connect(const std::string& path, std::chrono::milliseconds retry_for,
+                                                      std::chrono::milliseconds send_timeout) {
+  const sockaddr_un a = address(path);
+  const auto deadline = std::chrono::steady_clock::now() + retry_for;
+  for (;;) {
+    const int fd = ::socket(AF_UNIX, SOCK_SEQPACKET | SOCK_CLOEXEC, 0);
+    if (fd < 0) throw TransportError("unix://" + path + ": socket: " + std::strerror(errno));
+    if (::connect(fd, reinterpret_cast<const sockaddr*>(&a), sizeof a) == 0)
+      return std::make_unique<UnixTransport>(fd, "unix://" + path, send_timeout);
+    const int err = errno;
+    ::close(fd);
+    const bool not_yet = err == ENOENT || err == ECONNREFUSED;
+    if (!not_yet || std::chrono::steady_clock::now() >= deadline)
+      throw TransportError("unix://" + path + ": connect: " + std::strerror(err));
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+}
+
+std::pair<std::unique_ptr<UnixTransport>, std::unique_ptr<UnixTransport>> UnixTransport::pair() {
+  int sv[2];
+  if (::socketpair(AF_UNIX, SOCK_SEQPACKET | SOCK_CLOEXEC, 0, sv) != 0)
+    throw TransportError(std::string("unix socketpair: ") + std::strerror(errno));
+  return {std::make_unique<UnixTransport>(sv[0], "unix://pair/0", std::chrono::seconds(1)),
+          std::make_unique<UnixTransport>(sv[1], "unix://pair/1", std::chrono::seconds(1))};
+}
+
+IoStatus UnixTransport::send(const CanFrame& frame) {
+  if (fd_ < 0) return IoStatus::Closed;
+  std::array<std::uint8_t, kFdMtu> buf{};
+  const std::size_t n = toKernel(frame, buf);
+  const ssize_t r = ::send(fd_, buf.data(), n, MSG_NOSIGNAL);
+  if (r == static_cast<ssize_t>(n)) {
+    ++stats_.sent;
+    return IoStatus::Ok;
+  }
+  ++stats_.send_failures;
+  stats_.last_errno = errno;
+  if (errno == EPIPE || errno == ECONNRESET || errno == ENOTCONN) return IoStatus::Closed;
+  if (errno == EAGAIN || errno == EWOULDBLOCK) return IoStatus::Timeout;  // the peer stopped reading
+  return IoStatus::Error;
+}
+
+Received UnixTransport::receive(std::chrono::microseconds timeout) {
+  Received out;
+  if (fd_ < 0) return {IoStatus::Closed, {}, 0};
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  for (;;) {
+    const auto left = std::chrono::duration_cast<std::chrono::microseconds>(deadline - std::chrono::steady_clock::now());
+    const posix::Wait w = posix::waitFor(fd_, false, left);
+    if (w == posix::Wait::Timeout) return out;
+    if (w == posix::Wait::Error) {
+      stats_.last_errno = errno;
+      return {IoStatus::Error, {}, 0};
+    }
+    std::array<std::uint8_t, kFdMtu + 1> buf{};
+    const ssize_t n = ::recv(fd_, buf.data(), buf.size(), MSG_TRUNC | MSG_DONTWAIT);
+    if (n == 0) return {IoStatus::Closed, {}, 0};
+    if (n < 0) {
+      if (errno == EAGAIN || errno == EINTR) continue;
+      stats_.last_errno = errno;
+      return {errno == ECONNRESET ? IoStatus::Closed : IoStatus::Error, {}, 0};
+    }
+    const auto size = static_cast<std::size_t>(n);
+    const auto k = size <= buf.size() ? fromKernel({buf.data(), size}) : std::nullopt;
+    if (!k || k->error) {
+      ++stats_.protocol_errors;  // not a frame: counted and skipped
+      continue;
+    }
+    ++stats_.received;
+    return {IoStatus::Ok, k->frame, posix::realtimeNs()};
+  }
+}
+
+UnixListener::UnixListener(std::string path) : path_(std::move(path)), fd_(-1) {
+  const sockaddr_un a = address(path_);
+  fd_ = ::socket(AF_UNIX, SOCK_SEQPACKET | SOCK_CLOEXEC, 0);
+  if (fd_ < 0) throw TransportError(url() + ": socket: " + std::strerror(errno));
+  ::unlink(path_.c_str());
+  if (::bind(fd_, reinterpret_cast<const sockaddr*>(&a), sizeof a) != 0 || ::listen(fd_, 1) != 0) {
+    const int err = errno;
+    posix::closeFd(fd_);
+    throw TransportError(url() + ": bind/listen: " + std::strerror(err));
+  }
+}
+
+UnixListener::~UnixListener() {
+  posix::closeFd(fd_);
+  ::unlink(path_.c_str());
+}
+
+std::unique_ptr<UnixTransport> UnixListener::accept(std::chrono::milliseconds timeout) {
+  if (posix::waitFor(fd_, false, timeout) != posix::Wait::Ready) return nullptr;
+  const int fd = ::accept4(fd_, nullptr, nullptr, SOCK_CLOEXEC);
+  if (fd < 0) return nullptr;
+  return std::make_unique<UnixTransport>(fd, url(), std::chrono::seconds(1));
+}
+
+}  // namespace hil::fwif

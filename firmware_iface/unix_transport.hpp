@@ -1,0 +1,59 @@
+#pragma once
+// unix:///path — a SOCK_SEQPACKET Unix socket, each datagram one frame in SocketCAN's own
+// can_frame/canfd_frame layout: SocketCAN semantics on hosts whose kernel has no CAN. The bench
+// listens (UnixListener), the firmware connects (openTransport / UnixTransport::connect).
+
+#include <chrono>
+#include <memory>
+#include <string>
+#include <utility>
+
+#include "firmware_iface/transport.hpp"
+
+namespace hil::fwif {
+
+class UnixTransport final : public Transport {
+ public:
+  // Takes ownership of a connected SOCK_SEQPACKET socket.
+  UnixTransport(int fd, std::string url, std::chrono::milliseconds send_timeout);
+  ~UnixTransport() override;
+  UnixTransport(const UnixTransport&) = delete;
+  UnixTransport& operator=(const UnixTransport&) = delete;
+
+  // Connects to a listening bench, retrying while the socket file does not exist yet for up to
+  // `retry_for`. Throws TransportError when it cannot.
+  static std::unique_ptr<UnixTransport> connect(const std::string& path, std::chrono::milliseconds retry_for,
+                                                std::chrono::milliseconds send_timeout = std::chrono::seconds(1));
+  // Two connected ends (socketpair), for tests and for handing one end to a child process.
+  static std::pair<std::unique_ptr<UnixTransport>, std::unique_ptr<UnixTransport>> pair();
+
+  IoStatus send(const CanFrame& frame) override;
+  Received receive(std::chrono::microseconds timeout) override;
+  const std::string& url() const override { return url_; }
+  const TransportStats& stats() const override { return stats_; }
+  int fd() const { return fd_; }
+
+ private:
+  int fd_;
+  std::string url_;
+  TransportStats stats_;
+};
+
+class UnixListener {
+ public:
+  // Binds and listens at `path`, replacing a stale socket file. Throws TransportError.
+  explicit UnixListener(std::string path);
+  ~UnixListener();
+  UnixListener(const UnixListener&) = delete;
+  UnixListener& operator=(const UnixListener&) = delete;
+
+  // The connection of the first peer within `timeout`, or nullptr.
+  std::unique_ptr<UnixTransport> accept(std::chrono::milliseconds timeout);
+  std::string url() const { return "unix://" + path_; }
+
+ private:
+  std::string path_;
+  int fd_;
+};
+
+}  // namespace hil::fwif

@@ -1,0 +1,204 @@
+// One contract, every transport: order, no loss within a bounded window, deadlines, clean
+// errors when the peer goes away, garbage counted and survived. SocketCAN runs where the kernel
+// has AF_CAN and a vcan0 (the VM of scripts/vcan-vm); here it skips and says why.
+
+#include <chrono>
+#include <cstdlib>
+#include <functional>
+#include <memory>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <fcntl.h>
+#include <pty.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+
+#include "firmware_iface/inproc_transport.hpp"
+#include "firmware_iface/link_url.hpp"
+#include "firmware_iface/slcan_transport.hpp"
+#include "firmware_iface/socketcan_transport.hpp"
+#include "firmware_iface/unix_transport.hpp"
+
+namespace hil::fwif {
+namespace {
+
+using namespace std::chrono_literals;
+
+struct LinkPair {
+  std::unique_ptr<Transport> a, b;
+  std::function<void()> inject_garbage;  // writes junk towards b; empty when the link cannot carry junk
+  bool peer_can_leave = true;            // false for a bus: nobody "hangs up" a CAN bus
+  std::shared_ptr<void> keep;            // whatever must outlive the ends (the hub, a listener)
+};
+
+LinkPair makeInproc() {
+  auto hub = std::make_shared<InprocHub>();
+  LinkPair p;
+  p.a = hub->open("contract");
+  p.b = hub->open("contract");
+  p.keep = hub;
+  return p;
+}
+
+LinkPair makeUnix() {
+  const std::string path = "/tmp/hil_contract_" + std::to_string(::getpid()) + ".sock";
+  auto listener = std::make_shared<UnixListener>(path);
+  LinkPair p;
+  std::thread connector([&] { p.a = UnixTransport::connect(path, 2s); });
+  p.b = listener->accept(5s);
+  connector.join();
+  const int raw = dynamic_cast<UnixTransport&>(*p.a).fd();
+  p.inject_garbage = [raw] {
+    const char junk[5] = {1, 2, 3, 4, 5};
+    ::send(raw, junk, sizeof junk, MSG_NOSIGNAL);
+  };
+  p.keep = listener;
+  return p;
+}
+
+LinkPair makeSlcan() {
+  int master = -1, slave = -1;
+  char name[128];
+  if (::openpty(&master, &slave, name, nullptr, nullptr) != 0) throw std::runtime_error("openpty failed");
+  LinkPair p;
+  p.a = std::make_unique<SlcanTransport>(LinkUrl::parse(std::string("slcan://") + name + "?baud=921600"));
+  ::close(slave);  // the host end reopened it by path, through termios
+  ::fcntl(master, F_SETFL, ::fcntl(master, F_GETFL) | O_NONBLOCK);
+  auto device = std::make_unique<SlcanTransport>(master, SlcanTransport::Role::Device, "slcan://ptmx");
+  p.b = std::move(device);
+  // The host's C/S/O arrive at the device first; let it answer them.
+  p.b->receive(20ms);
+  p.a->receive(20ms);
+  const std::string path = name;
+  p.inject_garbage = [path] {
+    const int fd = ::open(path.c_str(), O_WRONLY | O_NOCTTY);
+    const char junk[] = "t12Z\rxyz\x01\x02\rT123\r";
+    if (fd >= 0) (void)!::write(fd, junk, sizeof junk - 1), ::close(fd);
+  };
+  return p;
+}
+
+LinkPair makeSocketCan() {
+  LinkPair p;
+  p.a = std::make_unique<SocketCanTransport>(LinkUrl::parse("socketcan://vcan0?fd=1"));
+  p.b = std::make_unique<SocketCanTransport>(LinkUrl::parse("socketcan://vcan0?fd=1"));
+  p.peer_can_leave = false;
+  return p;
+}
+
+CanFrame frameNo(int i) {
+  CanFrame f;
+  f.extended = i % 3 == 1;
+  f.id = f.extended ? 0x1ABC000u + static_cast<std::uint32_t>(i) : static_cast<std::uint32_t>(i % 0x7FF);
+  f.len = static_cast<std::uint8_t>(i % 9);
+  for (std::size_t k = 0; k < f.len; ++k) f.data[k] = static_cast<std::uint8_t>(i * 7 + static_cast<int>(k));
+  return f;
+}
+
+class TransportContract : public ::testing::TestWithParam<std::string> {
+ protected:
+  void SetUp() override {
+    const std::string& kind = GetParam();
+    if (kind == "socketcan") {
+      std::string why;
+      if (!SocketCanTransport::available(&why))
+        GTEST_SKIP() << "SocketCAN unavailable here (" << why << "); the vcan VM tests run it";
+      try {
+        link_ = makeSocketCan();
+      } catch (const TransportError& e) {
+        GTEST_SKIP() << e.what();
+      }
+      return;
+    }
+    link_ = kind == "inproc" ? makeInproc() : kind == "unix" ? makeUnix() : makeSlcan();
+  }
+  LinkPair link_;
+};
+
+TEST_P(TransportContract, DeliversFramesInOrderBothWays) {
+  for (int i = 0; i < 300; ++i) {
+    ASSERT_EQ(link_.a->send(frameNo(i)), IoStatus::Ok);
+    const Received r = link_.b->receive(1s);
+    ASSERT_EQ(r.status, IoStatus::Ok) << i;
+    EXPECT_EQ(r.frame, frameNo(i)) << i;
+    ASSERT_EQ(link_.b->send(frameNo(i + 1)), IoStatus::Ok);
+    const Received back = link_.a->receive(1s);
+    ASSERT_EQ(back.status, IoStatus::Ok);
+    EXPECT_EQ(back.frame, frameNo(i + 1));
+  }
+  EXPECT_EQ(link_.a->stats().sent, 300u);
+  EXPECT_EQ(link_.b->stats().received, 300u);
+}
+
+TEST_P(TransportContract, LosesNothingWithinABoundedWindow) {
+  constexpr int kWindow = 32, kFrames = 3000;
+  int next = 0;
+  for (int sent = 0; sent < kFrames;) {
+    for (int k = 0; k < kWindow; ++k) ASSERT_EQ(link_.a->send(frameNo(sent++)), IoStatus::Ok);
+    for (int k = 0; k < kWindow; ++k) {
+      const Received r = link_.b->receive(1s);
+      ASSERT_EQ(r.status, IoStatus::Ok) << "frame " << next;
+      ASSERT_EQ(r.frame, frameNo(next++));
+    }
+  }
+  EXPECT_EQ(link_.b->stats().dropped, 0u);
+}
+
+TEST_P(TransportContract, CarriesRemoteAndFdFrames) {
+  CanFrame rtr;
+  rtr.id = 0x321;
+  rtr.rtr = true;
+  rtr.len = 4;
+  CanFrame fd;
+  fd.id = 0x12345;
+  fd.extended = true;
+  fd.fd = true;
+  fd.brs = true;
+  fd.len = 48;
+  for (std::size_t k = 0; k < 48; ++k) fd.data[k] = static_cast<std::uint8_t>(k);
+  for (const CanFrame& f : {rtr, fd}) {
+    ASSERT_EQ(link_.a->send(f), IoStatus::Ok);
+    const Received r = link_.b->receive(1s);
+    ASSERT_EQ(r.status, IoStatus::Ok);
+    EXPECT_EQ(r.frame, f);
+  }
+}
+
+TEST_P(TransportContract, ReceiveWaitsUntilItsDeadlineAndNoLonger) {
+  const auto t0 = std::chrono::steady_clock::now();
+  EXPECT_EQ(link_.b->receive(30ms).status, IoStatus::Timeout);
+  const auto waited = std::chrono::steady_clock::now() - t0;
+  EXPECT_GE(waited, 30ms);
+  EXPECT_LT(waited, 5s);  // a hang, not a timing budget
+  EXPECT_EQ(link_.b->receive(0us).status, IoStatus::Timeout);
+}
+
+TEST_P(TransportContract, ReportsClosedOnceThePeerGoesAway) {
+  if (!link_.peer_can_leave) GTEST_SKIP() << "a CAN bus has no peer to hang up";
+  ASSERT_EQ(link_.a->send(frameNo(5)), IoStatus::Ok);
+  link_.a.reset();
+  const Received pending = link_.b->receive(1s);  // what was sent before still arrives
+  EXPECT_EQ(pending.status, IoStatus::Ok);
+  EXPECT_EQ(link_.b->receive(2s).status, IoStatus::Closed);
+  EXPECT_NE(link_.b->send(frameNo(6)), IoStatus::Ok);
+}
+
+TEST_P(TransportContract, CountsGarbageAndKeepsWorking) {
+  if (!link_.inject_garbage) GTEST_SKIP() << "this link carries only well-formed frames";
+  link_.inject_garbage();
+  ASSERT_EQ(link_.a->send(frameNo(8)), IoStatus::Ok);
+  const Received r = link_.b->receive(1s);
+  ASSERT_EQ(r.status, IoStatus::Ok);
+  EXPECT_EQ(r.frame, frameNo(8));
+  EXPECT_GE(link_.b->stats().protocol_errors, 1u);
+}
+
+INSTANTIATE_TEST_SUITE_P(Backends, TransportContract, ::testing::Values("inproc", "unix", "slcan", "socketcan"),
+                         [](const auto& param_info) { return param_info.param; });
+
+}  // namespace
+}  // namespace hil::fwif
