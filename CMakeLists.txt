@@ -23,6 +23,7 @@ add_subdirectory(common)
 add_subdirectory(plant)
 add_subdirectory(plant/sensors)
 add_subdirectory(firmware_iface)
+add_subdirectory(firmware/core)
 
 add_subdirectory(tools)
 if(HIL_BUILD_PERF)

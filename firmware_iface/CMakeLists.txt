@@ -14,9 +14,12 @@ hil_add_module(firmware_iface
     dbc.cpp
     dbc_lexer.cpp
     dbc_parser.cpp
+    frame_log.cpp
     inproc_transport.cpp
     kernel_frame.cpp
     link_url.cpp
+    lockstep.cpp
+    pcapng_writer.cpp
     posix_io.cpp
     serial_port.cpp
     slcan.cpp

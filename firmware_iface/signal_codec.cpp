@@ -40,19 +40,33 @@ static int bitAt(const CanFrame& f, int b, bool motorola) {
   return (f.data[static_cast<std::size_t>(byte)] >> bit) & 1;
 }
 
-std::uint64_t SignalCodec::extract(const CanFrame& f, const Layout& l) const {
-  if (message_->dlc <= 8) {  // fast path: the payload as one 64-bit word
-    std::uint64_t w = 0;
-    for (std::size_t i = 0; i < 8 && i < f.len; ++i)
-      w |= static_cast<std::uint64_t>(f.data[i]) << (l.motorola ? 56 - 8 * i : 8 * i);
-    return (l.motorola ? w >> (63 - l.lsb) : w >> l.lsb) & maskOf(l.length);
+SignalCodec::Words SignalCodec::words(const CanFrame& f) {
+  Words w;
+  for (std::size_t i = 0; i < 8 && i < f.len; ++i) {
+    w.le |= static_cast<std::uint64_t>(f.data[i]) << (8 * i);
+    w.be |= static_cast<std::uint64_t>(f.data[i]) << (56 - 8 * i);
   }
+  return w;
+}
+
+std::uint64_t SignalCodec::bitsOf(const Words& w, const Layout& l) {
+  return (l.motorola ? w.be >> (63 - l.lsb) : w.le >> l.lsb) & maskOf(l.length);
+}
+
+std::uint64_t SignalCodec::extract(const CanFrame& f, const Layout& l) const {
+  if (message_->dlc <= 8) return bitsOf(words(f), l);  // fast path: the payload as a 64-bit word
   std::uint64_t v = 0;
   for (int k = 0; k < l.length; ++k) {  // k-th bit from the least significant
     const int b = l.motorola ? l.lsb - k : l.lsb + k;
     if (b / 8 < f.len) v |= static_cast<std::uint64_t>(bitAt(f, b, l.motorola)) << k;
   }
   return v;
+}
+
+std::int64_t SignalCodec::signExtend(const Layout& l, std::uint64_t bits) const {
+  if (l.is_signed && l.length < 64 && ((bits >> (l.length - 1)) & 1u))
+    return static_cast<std::int64_t>(bits | ~maskOf(l.length));
+  return static_cast<std::int64_t>(bits);
 }
 
 void SignalCodec::insert(CanFrame& f, const Layout& l, std::uint64_t bits) const {
@@ -86,9 +100,7 @@ double SignalCodec::fromBits(const Layout& l, std::uint64_t bits) const {
   if (l.type == ValueType::Float32)
     return static_cast<double>(std::bit_cast<float>(static_cast<std::uint32_t>(bits))) * l.factor + l.offset;
   if (l.type == ValueType::Float64) return std::bit_cast<double>(bits) * l.factor + l.offset;
-  std::int64_t raw = static_cast<std::int64_t>(bits);
-  if (l.is_signed && l.length < 64 && ((bits >> (l.length - 1)) & 1u)) raw = static_cast<std::int64_t>(bits | ~maskOf(l.length));
-  return static_cast<double>(raw) * l.factor + l.offset;
+  return static_cast<double>(signExtend(l, bits)) * l.factor + l.offset;
 }
 
 int SignalCodec::encode(std::span<const double> physical, CanFrame& out) const {
@@ -121,10 +133,7 @@ int SignalCodec::encode(std::span<const double> physical, CanFrame& out) const {
 
 std::int64_t SignalCodec::raw(const CanFrame& in, std::size_t signal) const {
   const Layout& l = layout_[signal];
-  const std::uint64_t bits = extract(in, l);
-  if (l.is_signed && l.length < 64 && ((bits >> (l.length - 1)) & 1u))
-    return static_cast<std::int64_t>(bits | ~maskOf(l.length));
-  return static_cast<std::int64_t>(bits);
+  return signExtend(l, extract(in, l));
 }
 
 double SignalCodec::physical(const CanFrame& in, std::size_t signal) const {
@@ -135,7 +144,22 @@ double SignalCodec::physical(const CanFrame& in, std::size_t signal) const {
 }
 
 void SignalCodec::decode(const CanFrame& in, std::span<double> out) const {
-  for (std::size_t i = 0; i < layout_.size() && i < out.size(); ++i) out[i] = physical(in, i);
+  if (message_->dlc > 8) {
+    for (std::size_t i = 0; i < layout_.size() && i < out.size(); ++i) out[i] = physical(in, i);
+    return;
+  }
+  const Words w = words(in);  // read the payload once for all signals
+  for (std::size_t i = 0; i < layout_.size() && i < out.size(); ++i) {
+    const Layout& l = layout_[i];
+    if (l.mux_source >= 0) {
+      const Layout& m = layout_[static_cast<std::size_t>(l.mux_source)];
+      if (signExtend(m, bitsOf(w, m)) != l.mux_value) {
+        out[i] = std::numeric_limits<double>::quiet_NaN();
+        continue;
+      }
+    }
+    out[i] = fromBits(l, bitsOf(w, l));
+  }
 }
 
 }  // namespace hil::fwif

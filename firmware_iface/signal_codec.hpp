@@ -42,7 +42,13 @@ class SignalCodec {
     int mux_source;                 // index of the multiplexor, -1 when always present
     std::int64_t mux_value;
   };
+  struct Words {  // the payload of a frame of up to 8 bytes, read both ways
+    std::uint64_t le = 0, be = 0;
+  };
+  static Words words(const CanFrame& f);
+  static std::uint64_t bitsOf(const Words& w, const Layout& l);
   std::uint64_t extract(const CanFrame& f, const Layout& l) const;
+  std::int64_t signExtend(const Layout& l, std::uint64_t bits) const;
   void insert(CanFrame& f, const Layout& l, std::uint64_t bits) const;
   std::uint64_t toBits(const Layout& l, double physical, bool& saturated) const;
   double fromBits(const Layout& l, std::uint64_t bits) const;

@@ -12,9 +12,11 @@ namespace hil::fwif {
 std::unique_ptr<Transport> openTransport(std::string_view text, InprocHub* hub) {
   const LinkUrl url = LinkUrl::parse(text);
   if (url.scheme == "unix") {
-    url.allowOnly({"connect_timeout_ms", "send_timeout_ms"});
-    return UnixTransport::connect(url.target, std::chrono::milliseconds(url.number("connect_timeout_ms", 5000, 0, 600000)),
-                                  std::chrono::milliseconds(url.number("send_timeout_ms", 1000, 1, 600000)));
+    url.allowOnly({"connect_timeout_ms", "send_timeout_ms", "spin_us"});
+    auto t = UnixTransport::connect(url.target, std::chrono::milliseconds(url.number("connect_timeout_ms", 5000, 0, 600000)),
+                                    std::chrono::milliseconds(url.number("send_timeout_ms", 1000, 1, 600000)));
+    t->setSpin(std::chrono::microseconds(url.number("spin_us", 0, 0, 1000000)));
+    return t;
   }
   if (url.scheme == "socketcan") return std::make_unique<SocketCanTransport>(url);
   if (url.scheme == "slcan") return std::make_unique<SlcanTransport>(url);

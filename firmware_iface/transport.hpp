@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <string>
 #include <string_view>
 
@@ -41,6 +42,13 @@ class Transport {
  public:
   virtual ~Transport() = default;
   virtual IoStatus send(const CanFrame& frame) = 0;
+  // Sends frames in order; a link that can hand them over in one go (unix: sendmmsg) does, so
+  // the peer wakes once for them all. Stops at the first failure.
+  virtual IoStatus sendAll(std::span<const CanFrame> frames) {
+    for (const CanFrame& f : frames)
+      if (const IoStatus s = send(f); s != IoStatus::Ok) return s;
+    return IoStatus::Ok;
+  }
   // Waits at most `timeout` for one frame; zero polls.
   virtual Received receive(std::chrono::microseconds timeout) = 0;
   virtual const std::string& url() const = 0;

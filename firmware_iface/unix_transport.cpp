@@ -1,5 +1,6 @@
 #include "firmware_iface/unix_transport.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cerrno>
 #include <cstring>
@@ -77,23 +78,63 @@ IoStatus UnixTransport::send(const CanFrame& frame) {
   return IoStatus::Error;
 }
 
+IoStatus UnixTransport::sendAll(std::span<const CanFrame> frames) {
+  if (fd_ < 0) return IoStatus::Closed;
+  constexpr std::size_t kBatch = 64;
+  std::array<std::array<std::uint8_t, kFdMtu>, kBatch> bufs;
+  std::array<iovec, kBatch> iov;
+  std::array<mmsghdr, kBatch> msgs;
+  while (!frames.empty()) {
+    const std::size_t n = std::min(frames.size(), kBatch);
+    for (std::size_t i = 0; i < n; ++i) {
+      iov[i] = {bufs[i].data(), toKernel(frames[i], bufs[i])};
+      msgs[i] = {};
+      msgs[i].msg_hdr.msg_iov = &iov[i];
+      msgs[i].msg_hdr.msg_iovlen = 1;
+    }
+    const int sent = ::sendmmsg(fd_, msgs.data(), static_cast<unsigned>(n), MSG_NOSIGNAL);
+    if (sent <= 0) return send(frames.front());  // report the failure of the first one
+    stats_.sent += static_cast<std::uint64_t>(sent);
+    frames = frames.subspan(static_cast<std::size_t>(sent));
+  }
+  return IoStatus::Ok;
+}
+
+bool UnixTransport::armReceiveTimeout(std::chrono::microseconds left) {
+  // Blocking recv under SO_RCVTIMEO costs one syscall where poll + recv cost two; the timeout
+  // is kept on a 1 ms grid (rounded up) so that it rarely needs setting again.
+  const std::int64_t ms = (left.count() + 999) / 1000;
+  if (ms == rcv_timeout_ms_) return true;
+  const timeval tv{static_cast<time_t>(ms / 1000), static_cast<suseconds_t>((ms % 1000) * 1000)};
+  if (setsockopt(fd_, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv) != 0) return false;
+  rcv_timeout_ms_ = ms;
+  return true;
+}
+
 Received UnixTransport::receive(std::chrono::microseconds timeout) {
-  Received out;
   if (fd_ < 0) return {IoStatus::Closed, {}, 0};
   const auto deadline = std::chrono::steady_clock::now() + timeout;
-  for (;;) {
-    const auto left = std::chrono::duration_cast<std::chrono::microseconds>(deadline - std::chrono::steady_clock::now());
-    const posix::Wait w = posix::waitFor(fd_, false, left);
-    if (w == posix::Wait::Timeout) return out;
-    if (w == posix::Wait::Error) {
+  const auto spin_until = std::chrono::steady_clock::now() + std::min(spin_, timeout);
+  for (bool first = true;; first = false) {
+    const auto now = std::chrono::steady_clock::now();
+    const auto left = std::chrono::duration_cast<std::chrono::microseconds>(deadline - now);
+    const bool spinning = now < spin_until;
+    const bool poll_only = left.count() <= 0 || spinning;
+    if (left.count() <= 0 && !first) return {};
+    if (!poll_only && !armReceiveTimeout(left)) {
       stats_.last_errno = errno;
       return {IoStatus::Error, {}, 0};
     }
     std::array<std::uint8_t, kFdMtu + 1> buf{};
-    const ssize_t n = ::recv(fd_, buf.data(), buf.size(), MSG_TRUNC | MSG_DONTWAIT);
+    const ssize_t n = ::recv(fd_, buf.data(), buf.size(), MSG_TRUNC | (poll_only ? MSG_DONTWAIT : 0));
     if (n == 0) return {IoStatus::Closed, {}, 0};
     if (n < 0) {
-      if (errno == EAGAIN || errno == EINTR) continue;
+      if (errno == EAGAIN || errno == EWOULDBLOCK) {
+        if (spinning) continue;
+        if (poll_only || std::chrono::steady_clock::now() >= deadline) return {};
+        continue;
+      }
+      if (errno == EINTR) continue;
       stats_.last_errno = errno;
       return {errno == ECONNRESET ? IoStatus::Closed : IoStatus::Error, {}, 0};
     }

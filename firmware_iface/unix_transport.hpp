@@ -28,15 +28,24 @@ class UnixTransport final : public Transport {
   static std::pair<std::unique_ptr<UnixTransport>, std::unique_ptr<UnixTransport>> pair();
 
   IoStatus send(const CanFrame& frame) override;
+  IoStatus sendAll(std::span<const CanFrame> frames) override;
   Received receive(std::chrono::microseconds timeout) override;
   const std::string& url() const override { return url_; }
   const TransportStats& stats() const override { return stats_; }
   int fd() const { return fd_; }
+  // Before blocking, poll for up to `spin` without sleeping. In lockstep the answer usually comes
+  // within microseconds, and a sleeping thread takes ~10 µs to wake on a VM; spinning trades CPU
+  // for that latency (off by default; unix:///path?spin_us=50).
+  void setSpin(std::chrono::microseconds spin) { spin_ = spin; }
 
  private:
+  bool armReceiveTimeout(std::chrono::microseconds left);
+
   int fd_;
   std::string url_;
   TransportStats stats_;
+  std::int64_t rcv_timeout_ms_ = -1;  // SO_RCVTIMEO as last set
+  std::chrono::microseconds spin_{0};
 };
 
 class UnixListener {

@@ -1,2 +1,4 @@
 hil_add_program(hil_perf_plant SOURCES plant_step_bench.cpp DEPS hil::plant benchmark::benchmark)
 hil_add_program(hil_perf_sensors SOURCES sensors_bench.cpp DEPS hil::sensors benchmark::benchmark)
+hil_add_program(hil_perf_firmware_iface SOURCES firmware_iface_bench.cpp
+  DEPS hil::firmware_iface hil::firmware_core benchmark::benchmark util)

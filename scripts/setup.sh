@@ -5,9 +5,13 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config git
   libbox2d-dev libeigen3-dev libopencv-dev
-  libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libfmt-dev
+  libyaml-cpp-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  # third-party tools the tests check the bench against
+  python3-can python3-serial socat tshark can-utils nodejs
 )
+# NodeSource's nodejs brings npm and conflicts with Debian's npm package: add it only if missing.
+command -v npm >/dev/null 2>&1 || packages+=(npm)
 
 missing=()
 for p in "${packages[@]}"; do
@@ -16,12 +20,18 @@ done
 
 if [ ${#missing[@]} -eq 0 ]; then
   echo "setup: all ${#packages[@]} packages present"
-  exit 0
+else
+  sudo=""
+  [ "$(id -u)" -eq 0 ] || sudo="sudo"
+  export DEBIAN_FRONTEND=noninteractive
+  echo "setup: installing ${missing[*]}"
+  $sudo apt-get update -q
+  $sudo apt-get install -y -q --no-install-recommends "${missing[@]}"
 fi
 
-sudo=""
-[ "$(id -u)" -eq 0 ] || sudo="sudo"
-export DEBIAN_FRONTEND=noninteractive
-echo "setup: installing ${missing[*]}"
-$sudo apt-get update -q
-$sudo apt-get install -y -q --no-install-recommends "${missing[@]}"
+# npm packages of the external checks (candied), pinned by tests/external/package-lock.json.
+here=$(cd "$(dirname "$0")/.." && pwd)
+if [ ! -d "$here/tests/external/node_modules/candied" ]; then
+  echo "setup: npm ci in tests/external"
+  (cd "$here/tests/external" && npm ci --no-audit --no-fund --loglevel=error)
+fi

@@ -57,12 +57,37 @@ hil_add_test(hil_firmware_iface_tests
     firmware_iface/bus_load_test.cpp
     firmware_iface/catalogue_test.cpp
     firmware_iface/dbc_parser_test.cpp
+    firmware_iface/frame_log_test.cpp
+    firmware_iface/lockstep_test.cpp
     firmware_iface/signal_codec_test.cpp
     firmware_iface/slcan_test.cpp
     firmware_iface/transport_contract_test.cpp
-  DEPS hil::firmware_iface util
+  DEPS hil::firmware_iface hil::firmware_core util
   LABELS firmware_iface)
+target_compile_definitions(hil_firmware_iface_tests PRIVATE HIL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_test(NAME ArchitectureDependenciesPointOneWay
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/architecture_check.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(ArchitectureDependenciesPointOneWay PROPERTIES LABELS architecture)
+
+# Real tools, not this project's code, read what the bench writes (label: external).
+set(HIL_EXT ${CMAKE_CURRENT_SOURCE_DIR}/external)
+set(HIL_EXT_OUT ${CMAKE_CURRENT_BINARY_DIR}/external)
+add_test(NAME ExternalSampleFramesAreWritten
+  COMMAND hil_dbc synth --out ${HIL_EXT_OUT} --count 3000 --seed 5)
+set_tests_properties(ExternalSampleFramesAreWritten PROPERTIES FIXTURES_SETUP external_frames LABELS external)
+function(hil_external_test name)
+  add_test(NAME ${name} COMMAND ${ARGN})
+  set_tests_properties(${name} PROPERTIES FIXTURES_REQUIRED external_frames LABELS external
+                       SKIP_RETURN_CODE 77 TIMEOUT 120)
+endfunction()
+hil_external_test(PythonCanReadsTheCandumpLog
+  /usr/bin/python3 ${HIL_EXT}/check_python_can_log.py ${HIL_EXT_OUT}/frames.log ${HIL_EXT_OUT}/frames.jsonl)
+hil_external_test(TsharkDecodesThePcapng
+  ${HIL_EXT}/check_tshark.sh ${HIL_EXT_OUT}/frames.pcapng ${HIL_EXT_OUT}/frames.jsonl)
+hil_external_test(CanUtilsLog2ascConvertsTheLog
+  ${HIL_EXT}/check_log2asc.sh ${HIL_EXT_OUT}/frames.log ${HIL_EXT_OUT}/frames.jsonl)
+hil_external_test(CandiedDecodesLikeTheCodec
+  node ${HIL_EXT}/check_candied.mjs ${PROJECT_SOURCE_DIR}/firmware_iface/robot.dbc ${HIL_EXT_OUT}/frames.jsonl)
+hil_external_test(PythonCanSlcanExchangesFramesBothWays
+  ${HIL_EXT}/check_python_can_slcan.sh $<TARGET_FILE:hil_link_echo>)

@@ -1,6 +1,9 @@
 #include "firmware_iface/catalogue.hpp"
 
 #include <cmath>
+#include <fstream>
+#include <iterator>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -132,6 +135,31 @@ TEST(Catalogue, ConvertsTheUnitsItKnows) {
   EXPECT_NEAR(*unitFactor("rad/s", "rpm"), 60 / (2 * M_PI), 1e-12);
   EXPECT_EQ(*unitFactor("m", "mm"), 1000.0);
   EXPECT_FALSE(unitFactor("m", "rpm"));
+}
+
+}  // namespace
+}  // namespace hil::fwif
+
+namespace hil::fwif {
+namespace {
+
+TEST(SignalMapDoc, ListsEveryBenchSignal) {
+  std::ifstream in(std::string(HIL_SOURCE_DIR) + "/docs/signal_map.md");
+  ASSERT_TRUE(in) << "docs/signal_map.md missing";
+  const std::string doc((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  int rows = 0;
+  for (const GroupInfo& g : groups())
+    for (const BenchSignal& s : g.signals) {
+      const std::string row = "| `" + std::string(s.name) + "` | " + (s.unit.empty() ? "—" : std::string(s.unit)) +
+                              " | " + (g.direction == Direction::ToFirmware ? "bench → firmware" : "firmware → bench") +
+                              " | `" + std::string(g.dbc_message) + "." + std::string(s.dbc_signal) + "` |";
+      EXPECT_NE(doc.find(row), std::string::npos) << "docs/signal_map.md lacks: " << row;
+      ++rows;
+    }
+  std::size_t listed = 0;  // rows of the bench-signal table: they have a direction column
+  for (const char* dir : {" | bench → firmware | ", " | firmware → bench | "})
+    for (std::size_t at = doc.find(dir); at != std::string::npos; at = doc.find(dir, at + 1)) ++listed;
+  EXPECT_EQ(listed, static_cast<std::size_t>(rows));  // and no signal the code does not have
 }
 
 }  // namespace

@@ -43,7 +43,7 @@ VAL_TABLE_ Gears 0 "P" 1 "R" 2 "N" 3 "D" ;
 BO_ 2566869221 J1939_EXT: 8 ECU
  SG_ Speed : 7|16@0+ (0.01,0) [0|655.35] "km/h" Logger
  SG_ Temp : 23|8@0- (1,-40) [-168|87] "degC" Logger
- SG_ Ratio : 32|32@1- (1,0) [-1e38|1e38] "" Logger
+ SG_ Ratio : 32|32@1- (1E-005,0) [-1e38|1e38] "" Logger
 BO_ 1024 MUXED: 8 ECU
  SG_ Page M : 0|8@1+ (1,0) [0|255] "" Logger
  SG_ A m0 : 8|16@1+ (1,0) [0|65535] "" Logger
@@ -69,6 +69,7 @@ TEST(DbcParser, ReadsMotorolaSignedFloatMultiplexedAndExtended) {
   EXPECT_TRUE(ext->signals[1].is_signed);
   EXPECT_DOUBLE_EQ(ext->signals[1].offset, -40.0);
   EXPECT_EQ(ext->signals[2].type, ValueType::Float32);
+  EXPECT_DOUBLE_EQ(ext->signals[2].factor, 1e-5);  // CANdb++ writes exponents as 1E-005
   EXPECT_EQ(dbc.cycleTimeMs(*ext), 100);  // the default
   const Message* mux = dbc.find(1024, false);
   ASSERT_NE(mux, nullptr);

@@ -1,0 +1,61 @@
+#pragma once
+// Frame logs of a run, both directions, in formats other tools read: candump's log format
+// "(sec.usec) CHANNEL ID#DATA" stamped with simulated time (channel b2f: bench → firmware,
+// f2b: firmware → bench), the same lines stamped with wall time in a second file, and
+// optionally pcapng with LINKTYPE_CAN_SOCKETCAN (one interface per direction) for Wireshark.
+
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "common/sim_time.hpp"
+#include "firmware_iface/bench_signals.hpp"
+#include "firmware_iface/can_frame.hpp"
+
+namespace hil::fwif {
+
+std::string_view channelName(Direction d);  // "b2f" or "f2b"
+
+class PcapngWriter;
+
+class FrameLog {
+ public:
+  struct Paths {
+    std::filesystem::path candump;       // required
+    std::filesystem::path wall_candump;  // empty: none
+    std::filesystem::path pcapng;        // empty: none
+  };
+  // Throws std::runtime_error naming the file that cannot be created.
+  explicit FrameLog(const Paths& paths);
+  ~FrameLog();
+  FrameLog(const FrameLog&) = delete;
+  FrameLog& operator=(const FrameLog&) = delete;
+
+  void write(SimTime sim, std::int64_t wall_ns, Direction dir, const CanFrame& frame);
+  void flush();
+  std::uint64_t frames() const { return frames_; }
+
+ private:
+  struct FileCloser {
+    void operator()(std::FILE* f) const { std::fclose(f); }
+  };
+  std::unique_ptr<std::FILE, FileCloser> sim_, wall_;
+  std::unique_ptr<PcapngWriter> pcap_;
+  std::uint64_t frames_ = 0;
+};
+
+struct LoggedFrame {
+  SimTime time;  // the log's timestamp, in µs
+  std::string channel;
+  CanFrame frame;
+  int line = 0;
+};
+
+// Reads a candump log; throws ConfigError "file:line: reason" on a malformed line.
+std::vector<LoggedFrame> readCandumpLog(const std::filesystem::path& path);
+
+}  // namespace hil::fwif

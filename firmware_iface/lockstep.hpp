@@ -1,0 +1,62 @@
+#pragma once
+// Lockstep, bench side. The bench owns time: for each stop it sends the frames due by t, then
+// SYNC(t); the firmware sets its clock to t, handles its inputs, runs the tasks due, sends its
+// outputs and answers STEP_DONE(t, next wake-up). The bench waits for STEP_DONE with a
+// wall-clock timeout, so a hung firmware becomes a verdict (with the last time it reached),
+// never a hung bench. The bench need only stop when a frame is due or the firmware asked to
+// wake, so a 1 ms plant step does not cost a round trip per millisecond.
+
+#include <chrono>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "common/sim_time.hpp"
+#include "firmware_iface/catalogue.hpp"
+#include "firmware_iface/transport.hpp"
+
+namespace hil::fwif {
+
+struct LockstepOptions {
+  std::chrono::milliseconds step_timeout{2000};  // wall-clock wait for STEP_DONE
+};
+
+struct StepOutcome {
+  enum class Status : std::uint8_t {
+    Done,     // STEP_DONE(t) arrived
+    Timeout,  // no STEP_DONE(t) within step_timeout: the firmware hangs
+    Closed,   // the link went away: the firmware crashed or exited
+    Error,    // the link failed
+  };
+  Status status = Status::Done;
+  std::vector<CanFrame> from_firmware;  // in arrival order, STEP_DONE itself excluded
+  SimTime next_wakeup = SimTime::max(); // when the firmware next needs to run; max(): not asked
+};
+
+class LockstepBench {
+ public:
+  LockstepBench(Transport& link, const Catalogue& catalogue, LockstepOptions options = {});
+
+  // One stop at simulated time t (never earlier than the last).
+  StepOutcome step(SimTime t, std::span<const CanFrame> inputs);
+
+  SimTime lastReached() const { return reached_; }  // the last t the firmware confirmed
+  std::uint64_t staleStepDones() const { return stale_; }  // STEP_DONEs for another time, ignored
+  std::uint64_t exchanges() const { return exchanges_; }
+
+ private:
+  Transport& link_;
+  const Catalogue& catalogue_;
+  LockstepOptions options_;
+  std::vector<CanFrame> batch_;  // inputs + SYNC, sent together
+  SimTime reached_ = SimTime::min();
+  std::uint64_t stale_ = 0;
+  std::uint64_t exchanges_ = 0;
+};
+
+// The 40-bit time field of SYNC and STEP_DONE: simulated µs modulo 2^40 (12.7 days).
+inline constexpr std::uint64_t kLockstepTimeMask = (std::uint64_t{1} << 40) - 1;
+// NextWakeupUs value meaning "nothing to do until new input".
+inline constexpr std::uint32_t kNoWakeup = 0xFFFFFF;
+
+}  // namespace hil::fwif

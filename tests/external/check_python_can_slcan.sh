@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# Runs check_python_can_slcan.py against hil_link_echo over a socat pty pair.
+# Usage: check_python_can_slcan.sh HIL_LINK_ECHO
+set -uo pipefail
+echo_tool=$1
+here=$(dirname "$0")
+command -v socat >/dev/null || { echo "SKIP: socat is not installed"; exit 77; }
+/usr/bin/python3 -c 'import can, serial' 2>/dev/null || { echo "SKIP: python3-can / python3-serial missing"; exit 77; }
+dir=$(mktemp -d)
+socat pty,raw,echo=0,link="$dir/py" pty,raw,echo=0,link="$dir/hil" 2>"$dir/socat.log" &
+socat_pid=$!
+trap 'kill $socat_pid $echo_pid 2>/dev/null; rm -rf "$dir"' EXIT
+for _ in $(seq 100); do [ -e "$dir/py" ] && [ -e "$dir/hil" ] && break; sleep 0.05; done
+count=200
+timeout 60 "$echo_tool" "slcan://$dir/hil?role=device" --count $count --idle-ms 10000 &
+echo_pid=$!
+timeout 60 /usr/bin/python3 "$here/check_python_can_slcan.py" "$dir/py" $count
+py=$?
+wait $echo_pid
+hil=$?
+[ $py -eq 0 ] && [ $hil -eq 0 ] || { echo "python-can exit $py, hil_link_echo exit $hil"; cat "$dir/socat.log"; exit 1; }

@@ -1,0 +1,85 @@
+#include "firmware_iface/frame_log.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "common/error.hpp"
+
+namespace hil::fwif {
+namespace {
+
+using namespace hil::time_literals;
+
+std::filesystem::path tempDir() {
+  const auto d = std::filesystem::temp_directory_path() /
+                 ("hil_log_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
+                  ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  std::filesystem::create_directories(d);
+  return d;
+}
+
+TEST(CanFrameText, CandumpFormRoundTrips) {
+  for (const char* text : {"123#DEADBEEF", "12345678#00", "7FF#", "123#R", "00000100##1AABBCCDDEEFF0011", "001##0"}) {
+    const auto f = fromCandump(text);
+    ASSERT_TRUE(f) << text;
+    EXPECT_EQ(toCandump(*f), text);
+  }
+  for (const char* bad : {"12#00", "800#00", "123#0", "123#GG", "123#001122334455667788", "123##", "123##1001"})
+    EXPECT_FALSE(fromCandump(bad)) << bad;
+}
+
+TEST(FrameLog, WritesCandumpLinesBothDirectionsAndReadsThemBack) {
+  const auto dir = tempDir();
+  CanFrame a;
+  a.id = 0x80;
+  a.len = 2;
+  a.data = {0x12, 0x34};
+  CanFrame b;
+  b.id = 0x1ABCDE;
+  b.extended = true;
+  {
+    FrameLog log({dir / "f.log", dir / "f.wall.log", dir / "f.pcapng"});
+    log.write(1_ms, 1'700'000'000'123'456'000, Direction::ToFirmware, a);
+    log.write(SimTime::us(2'500'007), 1'700'000'002'000'000'000, Direction::FromFirmware, b);
+    EXPECT_EQ(log.frames(), 2u);
+  }
+  std::ifstream in(dir / "f.log");
+  std::string l1, l2;
+  std::getline(in, l1);
+  std::getline(in, l2);
+  EXPECT_EQ(l1, "(0.001000) b2f 080#1234");
+  EXPECT_EQ(l2, "(2.500007) f2b 001ABCDE#");
+  std::ifstream wall(dir / "f.wall.log");
+  std::getline(wall, l1);
+  EXPECT_EQ(l1, "(1700000000.123456) b2f 080#1234");
+  const auto frames = readCandumpLog(dir / "f.log");
+  ASSERT_EQ(frames.size(), 2u);
+  EXPECT_EQ(frames[1].time, SimTime::us(2'500'007));
+  EXPECT_EQ(frames[1].channel, "f2b");
+  EXPECT_EQ(frames[1].frame, b);
+  // pcapng: section header, two interfaces, two packets; each block's length is a multiple of 4.
+  EXPECT_EQ(std::filesystem::file_size(dir / "f.pcapng") % 4, 0u);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(FrameLog, ReadingAMalformedLogNamesTheLine) {
+  const auto dir = tempDir();
+  {
+    std::ofstream out(dir / "bad.log");
+    out << "(0.001000) b2f 080#1234\n(0.002000) b2f 080#12Z4\n";
+  }
+  try {
+    readCandumpLog(dir / "bad.log");
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.key(), (dir / "bad.log").string() + ":2");
+  }
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace hil::fwif

@@ -1,0 +1,133 @@
+// hil_dbc: look at catalogues and frame logs.
+//   hil_dbc check FILE.dbc            parse, summarise, print the nominal bus load
+//   hil_dbc decode LOG [--dbc FILE]   a candump log with every frame's signals decoded
+//   hil_dbc synth --out DIR           sample frames of robot.dbc in every log format, plus their
+//                                     decoded values as JSON lines (for cross-checks with other tools)
+// Exit status: 0 ok, 2 bad input or usage.
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "common/error.hpp"
+#include "common/random.hpp"
+#include "firmware_iface/bus_load.hpp"
+#include "firmware_iface/catalogue.hpp"
+#include "firmware_iface/dbc_parser.hpp"
+#include "firmware_iface/frame_log.hpp"
+
+namespace {
+
+using namespace hil::fwif;
+
+hil::fwif::Dbc loadOrBuiltIn(const std::string& path) {
+  return path.empty() ? parseDbc(robotDbcText(), "robot.dbc") : loadDbc(path);
+}
+
+int check(const std::string& path) {
+  const Dbc dbc = loadDbc(path);
+  std::size_t signals = 0;
+  for (const Message& m : dbc.messages) signals += m.signals.size();
+  std::printf("%s: %zu messages, %zu signals, %zu nodes\n", path.c_str(), dbc.messages.size(), signals,
+              dbc.nodes.size());
+  try {
+    const BusLoad load = nominalBusLoad(dbc, 1e6);
+    std::printf("nominal bus load at 1 Mbit/s (worst-case stuffing): %.2f %%\n", 100.0 * load.fraction);
+  } catch (const std::invalid_argument& e) {
+    std::printf("bus load: %s\n", e.what());
+  }
+  return 0;
+}
+
+void printSignals(const Message& m, const CanFrame& f) {
+  const SignalCodec codec(m);
+  std::printf("  %s:", m.name.c_str());
+  for (std::size_t i = 0; i < m.signals.size(); ++i) {
+    const double v = codec.physical(f, i);
+    if (std::isnan(v)) continue;
+    const Signal& s = m.signals[i];
+    std::printf(" %s=%.10g%s%s", s.name.c_str(), v, s.unit.empty() ? "" : " ", s.unit.c_str());
+    if (const auto it = s.values.find(codec.raw(f, i)); it != s.values.end()) std::printf(" (%s)", it->second.c_str());
+  }
+  std::printf("\n");
+}
+
+int decode(const std::string& log, const std::string& dbc_path) {
+  const Dbc dbc = loadOrBuiltIn(dbc_path);
+  for (const LoggedFrame& lf : readCandumpLog(log)) {
+    std::printf("(%s) %s %s\n", lf.time.str().c_str(), lf.channel.c_str(), toCandump(lf.frame).c_str());
+    const Message* m = dbc.find(lf.frame.id, lf.frame.extended);
+    if (m == nullptr) std::printf("  (not in the catalogue)\n");
+    else if (lf.frame.len != m->dlc) std::printf("  %s: wrong length %d (the catalogue says %d)\n", m->name.c_str(), lf.frame.len, m->dlc);
+    else printSignals(*m, lf.frame);
+  }
+  return 0;
+}
+
+std::string hex(const CanFrame& f) {
+  std::string s;
+  char b[3];
+  for (std::size_t i = 0; i < f.len; ++i) std::snprintf(b, sizeof b, "%02X", f.data[i]), s += b;
+  return s;
+}
+
+int synth(const std::string& dir, int count, std::uint64_t seed) {
+  const Dbc dbc = parseDbc(robotDbcText(), "robot.dbc");
+  std::filesystem::create_directories(dir);
+  FrameLog log({dir + "/frames.log", dir + "/frames.wall.log", dir + "/frames.pcapng"});
+  std::FILE* json = std::fopen((dir + "/frames.jsonl").c_str(), "w");
+  if (json == nullptr) throw std::runtime_error(dir + "/frames.jsonl: cannot create");
+  hil::Rng rng(seed);
+  for (int i = 0; i < count; ++i) {
+    const Message& m = dbc.messages[rng.below(dbc.messages.size())];
+    const SignalCodec codec(m);
+    std::vector<double> values;
+    for (const Signal& s : m.signals) values.push_back(rng.uniform(s.minimum, s.maximum));
+    CanFrame f;
+    codec.encode(values, f);
+    const Direction dir_of = m.sender == "Bench" ? Direction::ToFirmware : Direction::FromFirmware;
+    const hil::SimTime t = hil::SimTime::us(1000 * i + 17);
+    log.write(t, 1'700'000'000'000'000'000LL + t.count() * 1000, dir_of, f);
+    std::fprintf(json, "{\"t_us\":%lld,\"channel\":\"%s\",\"id\":%u,\"extended\":%s,\"data\":\"%s\",\"message\":\"%s\",\"signals\":{",
+                 static_cast<long long>(t.count()), std::string(channelName(dir_of)).c_str(), f.id,
+                 f.extended ? "true" : "false", hex(f).c_str(), m.name.c_str());
+    for (std::size_t k = 0; k < m.signals.size(); ++k)
+      std::fprintf(json, "%s\"%s\":%.17g", k ? "," : "", m.signals[k].name.c_str(), codec.physical(f, k));
+    std::fprintf(json, "}}\n");
+  }
+  std::fclose(json);
+  std::printf("%d frames in %s/frames.{log,wall.log,pcapng,jsonl}\n", count, dir.c_str());
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"hil_dbc: DBC catalogues and frame logs"};
+  app.require_subcommand(1);
+  std::string file, dbc, out;
+  int count = 200;
+  std::uint64_t seed = 1;
+  auto* c = app.add_subcommand("check", "parse a DBC, summarise it, print its bus load");
+  c->add_option("file", file, "DBC file")->required();
+  auto* d = app.add_subcommand("decode", "print a candump log with decoded signals");
+  d->add_option("log", file, "candump log")->required();
+  d->add_option("--dbc", dbc, "catalogue (default: the built-in robot.dbc)");
+  auto* s = app.add_subcommand("synth", "write sample frames of robot.dbc in every log format");
+  s->add_option("--out", out, "output directory")->required();
+  s->add_option("--count", count, "frames")->check(CLI::Range(1, 1000000))->capture_default_str();
+  s->add_option("--seed", seed, "seed")->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+  try {
+    if (c->parsed()) return check(file);
+    if (d->parsed()) return decode(file, dbc);
+    return synth(out, count, seed);
+  } catch (const std::exception& e) {  // DbcError, ConfigError, I/O: all bad input here
+    std::fprintf(stderr, "hil_dbc: %s\n", e.what());
+    return 2;
+  }
+}
