@@ -91,3 +91,8 @@ hil_external_test(CandiedDecodesLikeTheCodec
   node ${HIL_EXT}/check_candied.mjs ${PROJECT_SOURCE_DIR}/firmware_iface/robot.dbc ${HIL_EXT_OUT}/frames.jsonl)
 hil_external_test(PythonCanSlcanExchangesFramesBothWays
   ${HIL_EXT}/check_python_can_slcan.sh $<TARGET_FILE:hil_link_echo>)
+
+hil_add_test(hil_firmware_tests
+  SOURCES firmware/axis_kalman_test.cpp firmware/nn_pid_test.cpp firmware/planners_test.cpp
+  DEPS hil::firmware_core
+  LABELS firmware)

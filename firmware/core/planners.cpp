@@ -1,0 +1,224 @@
+#include "firmware/core/planners.hpp"
+
+#include <cstring>
+#include <utility>
+
+namespace fw {
+
+namespace {
+
+constexpr float kInf = 1e30f;
+
+void shuffle(std::uint8_t* a, int n, Rng& rng) {
+  for (int i = n - 1; i > 0; --i) {
+    const int j = static_cast<int>(rng.below(static_cast<std::uint32_t>(i + 1)));
+    const std::uint8_t t = a[i];
+    a[i] = a[j];
+    a[j] = t;
+  }
+}
+
+// Nearest-neighbour order of group[0..n) starting from `from`, written to order.
+void orderNearest(const Point* balls, const std::uint8_t* group, int n, Point from, std::uint8_t* order) {
+  bool used[kMaxBalls] = {};
+  for (int k = 0; k < n; ++k) {
+    int best = -1;
+    float best_d = kInf;
+    for (int i = 0; i < n; ++i)
+      if (!used[i] && distance(from, balls[group[i]]) < best_d) best = i, best_d = distance(from, balls[group[i]]);
+    used[best] = true;
+    order[k] = group[best];
+    from = balls[group[best]];
+  }
+}
+
+}  // namespace
+
+Route planGreedy(const Point* balls, int n, int capacity) {
+  Route r;
+  r.balls = n;
+  bool taken[kMaxBalls] = {};
+  int done = 0;
+  while (done < n) {
+    r.trip_start[r.trips++] = static_cast<std::uint8_t>(done);
+    Point at{};
+    for (int load = 0; load < capacity && done < n; ++load) {
+      int best = -1;
+      float best_d = kInf;
+      for (int i = 0; i < n; ++i)
+        if (!taken[i] && distance(at, balls[i]) < best_d) best = i, best_d = distance(at, balls[i]);
+      taken[best] = true;
+      r.order[done++] = static_cast<std::uint8_t>(best);
+      at = balls[best];
+    }
+  }
+  r.trip_start[r.trips] = static_cast<std::uint8_t>(n);
+  r.length = routeLength(balls, r);
+  return r;
+}
+
+float orderExactly(const Point* balls, const std::uint8_t* group, int n, std::uint8_t* order, ExactScratch& s) {
+  if (n == 0) return 0.0f;
+  const Point origin{};
+  const int full = (1 << n) - 1;
+  // cost[mask][j]: shortest path from the origin through the set `mask`, ending at j (in mask).
+  for (int mask = 1; mask <= full; ++mask)
+    for (int j = 0; j < n; ++j) s.cost[mask][j] = kInf;
+  for (int j = 0; j < n; ++j) s.cost[1 << j][j] = distance(origin, balls[group[j]]);
+  for (int mask = 1; mask <= full; ++mask)
+    for (int j = 0; j < n; ++j) {
+      if (!(mask & (1 << j)) || s.cost[mask][j] >= kInf) continue;
+      for (int k = 0; k < n; ++k) {
+        if (mask & (1 << k)) continue;
+        const int next = mask | (1 << k);
+        const float c = s.cost[mask][j] + distance(balls[group[j]], balls[group[k]]);
+        if (c < s.cost[next][k]) s.cost[next][k] = c, s.parent[next][k] = static_cast<std::uint8_t>(j);
+      }
+    }
+  int last = 0;
+  float best = kInf;
+  for (int j = 0; j < n; ++j)
+    if (s.cost[full][j] + distance(balls[group[j]], origin) < best)
+      best = s.cost[full][j] + distance(balls[group[j]], origin), last = j;
+  for (int mask = full, k = n - 1; k >= 0; --k) {
+    order[k] = group[last];
+    const int prev = s.parent[mask][last];
+    mask &= ~(1 << last);
+    last = prev;
+  }
+  return best;
+}
+
+Route planRandomGroups(const Point* balls, int n, int capacity, GroupOrder how, Rng& rng, ExactScratch* scratch) {
+  Route r;
+  r.balls = n;
+  std::uint8_t shuffled[kMaxBalls];
+  for (int i = 0; i < n; ++i) shuffled[i] = static_cast<std::uint8_t>(i);
+  shuffle(shuffled, n, rng);
+  for (int start = 0; start < n; start += capacity) {
+    const int size = n - start < capacity ? n - start : capacity;
+    r.trip_start[r.trips++] = static_cast<std::uint8_t>(start);
+    if (how == GroupOrder::Optimal && scratch != nullptr && size <= kMaxExactGroup)
+      orderExactly(balls, shuffled + start, size, r.order + start, *scratch);
+    else
+      orderNearest(balls, shuffled + start, size, Point{}, r.order + start);
+  }
+  r.trip_start[r.trips] = static_cast<std::uint8_t>(n);
+  r.length = routeLength(balls, r);
+  return r;
+}
+
+void splitIntoTrips(const Point* balls, const std::uint8_t* order, int n, int capacity, Route& r) {
+  // best[i]: shortest way to serve order[0..i) in whole trips; cut[i]: where its last trip starts.
+  float best[kMaxBalls + 1];
+  std::uint8_t cut[kMaxBalls + 1] = {};
+  best[0] = 0.0f;
+  for (int i = 1; i <= n; ++i) best[i] = kInf;
+  const Point origin{};
+  for (int i = 0; i < n; ++i) {
+    float path = 0.0f;
+    for (int j = i; j < n && j - i < capacity; ++j) {
+      path += j == i ? distance(origin, balls[order[j]]) : distance(balls[order[j - 1]], balls[order[j]]);
+      const float total = best[i] + path + distance(balls[order[j]], origin);
+      if (total < best[j + 1]) best[j + 1] = total, cut[j + 1] = static_cast<std::uint8_t>(i);
+    }
+  }
+  r.balls = n;
+  std::memcpy(r.order, order, static_cast<std::size_t>(n));
+  int ends[kMaxBalls + 1], trips = 0;
+  for (int at = n; at > 0; at = cut[at]) ends[trips++] = at;
+  r.trips = trips;
+  r.trip_start[0] = 0;
+  for (int k = 0; k < trips; ++k) r.trip_start[k + 1] = static_cast<std::uint8_t>(ends[trips - 1 - k]);
+  r.length = best[n];
+}
+
+namespace {
+
+float fitnessOf(const Point* balls, const std::uint8_t* genes, int n, int capacity) {
+  Route r;
+  splitIntoTrips(balls, genes, n, capacity, r);
+  return r.length;
+}
+
+int tournament(const GaScratch& s, int population, int size, Rng& rng) {
+  int best = static_cast<int>(rng.below(static_cast<std::uint32_t>(population)));
+  for (int k = 1; k < size; ++k) {
+    const int c = static_cast<int>(rng.below(static_cast<std::uint32_t>(population)));
+    if (s.fitness[c] < s.fitness[best]) best = c;
+  }
+  return best;
+}
+
+// Partially-mapped crossover: the child keeps a's segment [lo, hi] and fills the rest from b,
+// following the mapping a[i] ↔ b[i] wherever b's gene already sits in the segment.
+void pmx(const std::uint8_t* a, const std::uint8_t* b, int n, int lo, int hi, std::uint8_t* child) {
+  int where_in_a[kMaxBalls];
+  bool in_segment[kMaxBalls] = {};
+  for (int i = 0; i < n; ++i) where_in_a[a[i]] = i;
+  for (int i = lo; i <= hi; ++i) child[i] = a[i], in_segment[a[i]] = true;
+  for (int i = 0; i < n; ++i) {
+    if (i >= lo && i <= hi) continue;
+    std::uint8_t g = b[i];
+    while (in_segment[g]) g = b[where_in_a[g]];
+    child[i] = g;
+  }
+}
+
+void invert(std::uint8_t* g, int lo, int hi) {
+  for (; lo < hi; ++lo, --hi) {
+    const std::uint8_t t = g[lo];
+    g[lo] = g[hi];
+    g[hi] = t;
+  }
+}
+
+}  // namespace
+
+Route planGa(const Point* balls, int n, int capacity, const GaParams& p, Rng& rng, GaScratch& s) {
+  const int pop = p.population < kMaxPopulation ? p.population : kMaxPopulation;
+  int cur = 0;
+  for (int k = 0; k < pop; ++k) {
+    for (int i = 0; i < n; ++i) s.genes[cur][k][i] = static_cast<std::uint8_t>(i);
+    shuffle(s.genes[cur][k], n, rng);
+    s.fitness[k] = fitnessOf(balls, s.genes[cur][k], n, capacity);
+  }
+  for (int gen = 0; gen < p.generations; ++gen) {
+    // Elitism: the best `elitism` individuals go on unchanged.
+    bool kept[kMaxPopulation] = {};
+    int next = 0;
+    for (; next < p.elitism && next < pop; ++next) {
+      int best = -1;
+      for (int k = 0; k < pop; ++k)
+        if (!kept[k] && (best < 0 || s.fitness[k] < s.fitness[best])) best = k;
+      kept[best] = true;
+      std::memcpy(s.genes[1 - cur][next], s.genes[cur][best], static_cast<std::size_t>(n));
+    }
+    for (; next < pop; ++next) {
+      const std::uint8_t* a = s.genes[cur][tournament(s, pop, p.tournament, rng)];
+      const std::uint8_t* b = s.genes[cur][tournament(s, pop, p.tournament, rng)];
+      std::uint8_t* child = s.genes[1 - cur][next];
+      int lo = static_cast<int>(rng.below(static_cast<std::uint32_t>(n)));
+      int hi = static_cast<int>(rng.below(static_cast<std::uint32_t>(n)));
+      if (lo > hi) std::swap(lo, hi);
+      if (rng.uniform() < p.crossover_rate) pmx(a, b, n, lo, hi, child);
+      else std::memcpy(child, a, static_cast<std::size_t>(n));
+      if (rng.uniform() < p.mutation_rate) {
+        int i = static_cast<int>(rng.below(static_cast<std::uint32_t>(n)));
+        int j = static_cast<int>(rng.below(static_cast<std::uint32_t>(n)));
+        if (i > j) std::swap(i, j);
+        invert(child, i, j);
+      }
+    }
+    cur = 1 - cur;
+    for (int k = 0; k < pop; ++k) s.fitness[k] = fitnessOf(balls, s.genes[cur][k], n, capacity);
+  }
+  int best = 0;
+  for (int k = 1; k < pop; ++k)
+    if (s.fitness[k] < s.fitness[best]) best = k;
+  Route r;
+  splitIntoTrips(balls, s.genes[cur][best], n, capacity, r);
+  return r;
+}
+
+}  // namespace fw
