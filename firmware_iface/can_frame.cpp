@@ -16,6 +16,10 @@ bool validLength(std::uint8_t len, bool fd) {
   return len == 12 || len == 16 || len == 20 || len == 24 || len == 32 || len == 48 || len == 64;
 }
 
+bool sendable(const CanFrame& f) {
+  return validLength(f.len, f.fd) && !(f.rtr && f.fd) && f.id <= (f.extended ? 0x1FFFFFFFu : 0x7FFu);
+}
+
 std::uint8_t fdLengthFor(std::size_t bytes) {
   static constexpr std::uint8_t kLengths[] = {0, 1, 2, 3, 4, 5, 6, 7, 8, 12, 16, 20, 24, 32, 48, 64};
   for (std::uint8_t l : kLengths)
@@ -35,6 +39,7 @@ std::string toCandump(const CanFrame& f) {
     s += kHex[f.brs ? 1 : 0];
   } else if (f.rtr) {
     s += 'R';
+    if (f.len > 0) s += kHex[f.len];  // newer candump writes the requested length: 123#R4
     return s;
   }
   for (std::size_t i = 0; i < f.len; ++i) {
@@ -65,7 +70,11 @@ std::optional<CanFrame> fromCandump(std::string_view text) {
   std::string_view rest = text.substr(hash + 1);
   if (!rest.empty() && rest[0] == 'R') {
     f.rtr = true;
-    return rest.size() == 1 ? std::optional(f) : std::nullopt;
+    if (rest.size() == 1) return f;
+    const int len = hexValue(rest[1]);
+    if (rest.size() != 2 || len < 0 || len > 8) return std::nullopt;
+    f.len = static_cast<std::uint8_t>(len);
+    return f;
   }
   if (!rest.empty() && rest[0] == '#') {
     if (rest.size() < 2) return std::nullopt;

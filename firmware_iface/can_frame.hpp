@@ -24,10 +24,14 @@ struct CanFrame {
 
 // Whether len is a length a frame of this kind can have (FD: 0–8, 12, 16, 20, 24, 32, 48, 64).
 bool validLength(std::uint8_t len, bool fd);
+// Whether a frame can go on a link at all: a length its kind allows, no RTR on FD, an
+// identifier that fits. Transports refuse others (send → IoStatus::Error) instead of packing them.
+bool sendable(const CanFrame& f);
 // The FD data-length code for a byte count (rounds up to the next FD length).
 std::uint8_t fdLengthFor(std::size_t bytes);
 
-// candump's compact form: "123#DEADBEEF", "12345678#00", "123#R", "123##1AABB" (FD, flags nibble).
+// candump's compact form: "123#DEADBEEF", "12345678#00", "123#R", "123#R4" (remote request
+// for 4 bytes), "123##1AABB" (FD, flags nibble).
 std::string toCandump(const CanFrame& f);
 std::optional<CanFrame> fromCandump(std::string_view text);
 

@@ -46,16 +46,22 @@ void Catalogue::bind(Group g, const SignalMap& map) {
     if (si < 0) throw ConfigError(sb.where + ": " + key_path, "message " + m->name + " has no signal " + sb.signal);
     double scale = sb.scale;
     const std::string dbc_unit = sb.unit.value_or(m->signals[static_cast<std::size_t>(si)].unit);
-    if (sb.unit || !bs.unit.empty()) {
+    // Dimensionless on either side ("") converts as is; two named units must be a known pair,
+    // unless the map says how with an explicit scale.
+    if (!bs.unit.empty() && !dbc_unit.empty()) {
       const auto f = unitFactor(bs.unit, dbc_unit);
-      if (!f && sb.unit)
-        throw ConfigError(sb.where + ": " + key_path + ".unit",
-                          "cannot convert " + std::string(bs.unit) + " to " + dbc_unit);
       if (f) scale *= *f;
+      else if (sb.unit || !sb.explicit_scale)
+        throw ConfigError(sb.where + ": " + key_path + (sb.unit ? ".unit" : ""),
+                          "cannot convert " + std::string(bs.unit) + " to " + dbc_unit + " (give scale: instead)");
     }
     b.slots[i] = {si, scale, sb.offset};
   }
   if (msg == nullptr) return;
+  if (msg->signals.size() > kMaxMessageSignals)
+    throw ConfigError("signals." + std::string(gi.name), "message " + msg->name + " has " +
+                                                            std::to_string(msg->signals.size()) + " signals; the bench binds messages of up to " +
+                                                            std::to_string(kMaxMessageSignals));
   b.message = static_cast<std::size_t>(msg - dbc_->messages.data());
   for (const Signal& s : msg->signals) b.defaults.push_back(s.offset);
   by_id_.emplace_back(key(msg->id, msg->extended), g);
@@ -67,11 +73,17 @@ const Message* Catalogue::messageOf(Group g) const {
   return b ? &dbc_->messages[b->message] : nullptr;
 }
 
+const Signal* Catalogue::signalOf(Group g, std::size_t slot) const {
+  const auto& b = bound_[static_cast<std::size_t>(g)];
+  if (!b || slot >= kMaxGroupSignals || b->slots[slot].dbc_signal < 0) return nullptr;
+  return &dbc_->messages[b->message].signals[static_cast<std::size_t>(b->slots[slot].dbc_signal)];
+}
+
 bool Catalogue::encode(Group g, const GroupValues& values, CanFrame& out) const {
   const auto& b = bound_[static_cast<std::size_t>(g)];
   if (!b) return false;
-  double physical[64];
-  const std::size_t n = std::min<std::size_t>(b->defaults.size(), 64);
+  double physical[kMaxMessageSignals];
+  const std::size_t n = b->defaults.size();  // <= kMaxMessageSignals, checked in bind()
   std::copy_n(b->defaults.begin(), n, physical);
   for (std::size_t i = 0; i < kMaxGroupSignals; ++i)
     if (const Slot& s = b->slots[i]; s.dbc_signal >= 0)

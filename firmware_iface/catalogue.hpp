@@ -17,6 +17,8 @@ namespace hil::fwif {
 
 enum class DecodeStatus : std::uint8_t { Ok, UnknownId, WrongLength, WrongKind };
 
+inline constexpr std::size_t kMaxMessageSignals = 64;  // signals in a message the bench binds
+
 class Catalogue {
  public:
   // Throws ConfigError when the map names messages or signals the DBC lacks, splits a group over
@@ -35,6 +37,8 @@ class Catalogue {
 
   const Dbc& dbc() const { return *dbc_; }
   const Message* messageOf(Group g) const;
+  // The DBC signal bound to slot `slot` of group g, or nullptr.
+  const Signal* signalOf(Group g, std::size_t slot) const;
 
  private:
   struct Slot {

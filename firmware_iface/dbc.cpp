@@ -12,7 +12,7 @@ int Message::signalIndex(const std::string& n) const {
 
 const Signal* Message::multiplexor() const {
   for (const Signal& s : signals)
-    if (s.is_multiplexor) return &s;
+    if (s.is_multiplexor && !s.mux_value) return &s;
   return nullptr;
 }
 

@@ -25,7 +25,10 @@ constexpr std::uint32_t kExtendedFlag = 0x80000000u;
 const std::set<std::string, std::less<>> kSkipped = {
     "BO_TX_BU_", "EV_", "ENVVAR_DATA_", "SGTYPE_", "SGTYPE_VAL_", "SIG_GROUP_", "SIG_TYPE_REF_",
     "BA_DEF_REL_", "BA_REL_", "BA_DEF_DEF_REL_", "BU_SG_REL_", "BU_EV_REL_", "BU_BO_REL_",
-    "SG_MUL_VAL_", "SIGTYPE_VALTYPE_", "CAT_DEF_", "CAT_", "FILTER"};
+    "SIGTYPE_VALTYPE_", "CAT_DEF_", "CAT_", "FILTER", "BA_DEF_SGTYPE_", "BA_SGTYPE_", "EV_DATA_"};
+
+// CANdb++ parks signals that belong to no message here; like cantools, the reader drops it.
+constexpr std::uint32_t kIndependentSignals = 0xC0000000u;
 
 class Parser {
  public:
@@ -94,6 +97,7 @@ class Parser {
   std::string file_;
   Dbc dbc_;
   Message* current_ = nullptr;  // the BO_ whose SG_ lines are being read
+  bool skipping_ = false;       // inside VECTOR__INDEPENDENT_SIG_MSG
 };
 
 double Parser::number(const Token& t) const {
@@ -131,7 +135,7 @@ Dbc Parser::run() {
 
 void Parser::parseStatement(const Token& kw) {
   const std::string& k = kw.text;
-  if (k != "SG_") current_ = nullptr;
+  if (k != "SG_") current_ = nullptr, skipping_ = false;
   if (k == "VERSION") {
     dbc_.version = expect(Token::Kind::String, "a version string").text;
   } else if (k == "NS_") {
@@ -161,6 +165,8 @@ void Parser::parseStatement(const Token& kw) {
     parseValueTable();
   } else if (k == "SIG_VALTYPE_") {
     parseSignalValueType();
+  } else if (k == "SG_MUL_VAL_") {
+    fail(kw, "extended multiplexing (SG_MUL_VAL_) is not supported: its signals would decode wrongly");
   } else if (kSkipped.count(k) != 0) {
     skipStatement(kw);
   } else {
@@ -187,6 +193,14 @@ void Parser::parseMessage(const Token& kw) {
   const Token id_tok = expect(Token::Kind::Number, "a message id");
   const std::int64_t raw = integer(id_tok);
   if (raw < 0 || raw > 0xFFFFFFFFLL) fail(id_tok, "message id out of range");
+  if (static_cast<std::uint32_t>(raw) == kIndependentSignals) {  // read it, keep nothing
+    expect(Token::Kind::Ident, "a message name");
+    expectPunct(':');
+    expect(Token::Kind::Number, "the message length");
+    expect(Token::Kind::Ident, "the sending node");
+    skipping_ = true;
+    return;
+  }
   m.extended = (static_cast<std::uint32_t>(raw) & kExtendedFlag) != 0;
   m.id = static_cast<std::uint32_t>(raw) & ~kExtendedFlag;
   if (m.id > (m.extended ? 0x1FFFFFFFu : 0x7FFu)) fail(id_tok, "message id does not fit an " +
@@ -204,6 +218,10 @@ void Parser::parseMessage(const Token& kw) {
 }
 
 void Parser::parseSignal(const Token& kw) {
+  if (skipping_) {  // a signal of the independent-signals pseudo-message
+    while (peek().kind != Token::Kind::End && peek().line == kw.line) next();
+    return;
+  }
   if (current_ == nullptr) fail(kw, "SG_ outside a BO_ message");
   Signal s;
   s.line = kw.line;
@@ -215,7 +233,7 @@ void Parser::parseSignal(const Token& kw) {
       s.is_multiplexor = true;
     } else if (mux.text.size() >= 2 && mux.text[0] == 'm') {
       std::string digits = mux.text.substr(1);
-      if (digits.back() == 'M') digits.pop_back(), s.is_multiplexor = true;
+      if (digits.back() == 'M') fail(mux, "extended multiplexing ('" + mux.text + "') is not supported");
       std::int64_t v = 0;
       const auto r = std::from_chars(digits.data(), digits.data() + digits.size(), v);
       if (r.ec != std::errc() || r.ptr != digits.data() + digits.size()) fail(mux, "malformed multiplexer '" + mux.text + "'");
@@ -256,6 +274,7 @@ void Parser::parseSignal(const Token& kw) {
 
 Message& Parser::messageById(const Token& at, std::int64_t raw) {
   const auto id = static_cast<std::uint32_t>(raw);
+  if (id == kIndependentSignals) fail(at, "refers to the dropped VECTOR__INDEPENDENT_SIG_MSG");
   for (Message& m : dbc_.messages)
     if (m.id == (id & ~kExtendedFlag) && m.extended == ((id & kExtendedFlag) != 0)) return m;
   fail(at, "no message with id " + at.text);
@@ -453,7 +472,10 @@ void Parser::validate() const {
 
 }  // namespace
 
-Dbc parseDbc(std::string_view text, const std::string& file_name) { return Parser(text, file_name).run(); }
+Dbc parseDbc(std::string_view text, const std::string& file_name) {
+  if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);  // a UTF-8 byte-order mark
+  return Parser(text, file_name).run();
+}
 
 Dbc loadDbc(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);

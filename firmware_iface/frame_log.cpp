@@ -1,5 +1,6 @@
 #include "firmware_iface/frame_log.hpp"
 
+#include <charconv>
 #include <fstream>
 #include <stdexcept>
 
@@ -39,10 +40,34 @@ void FrameLog::write(SimTime sim, std::int64_t wall_ns, Direction dir, const Can
   ++frames_;
 }
 
-void FrameLog::flush() {
-  std::fflush(sim_.get());
-  if (wall_) std::fflush(wall_.get());
-  if (pcap_) pcap_->flush();
+bool FrameLog::flush() {
+  bool ok = std::fflush(sim_.get()) == 0 && std::ferror(sim_.get()) == 0;
+  if (wall_) ok = std::fflush(wall_.get()) == 0 && std::ferror(wall_.get()) == 0 && ok;
+  if (pcap_) ok = pcap_->flush() && ok;
+  return ok;
+}
+
+// "(sec.usec) CHANNEL FRAME": six fraction digits, nothing after the frame.
+static bool parseLine(std::string_view t, LoggedFrame& out) {
+  if (t.size() < 4 || t[0] != '(') return false;
+  const auto close = t.find(')');
+  const auto dot = t.find('.');
+  if (close == std::string_view::npos || dot == std::string_view::npos || dot > close || close - dot != 7) return false;
+  long long sec = 0, usec = 0;
+  const auto r1 = std::from_chars(t.data() + 1, t.data() + dot, sec);
+  const auto r2 = std::from_chars(t.data() + dot + 1, t.data() + close, usec);
+  if (r1.ptr != t.data() + dot || r2.ptr != t.data() + close || sec < 0) return false;
+  std::string_view rest = t.substr(close + 1);
+  if (rest.empty() || rest[0] != ' ') return false;
+  rest.remove_prefix(1);
+  const auto space = rest.find(' ');
+  if (space == std::string_view::npos || space == 0) return false;
+  out.channel = std::string(rest.substr(0, space));
+  const auto frame = fromCandump(rest.substr(space + 1));
+  if (!frame) return false;
+  out.frame = *frame;
+  out.time = SimTime::us(sec * 1'000'000 + usec);
+  return true;
 }
 
 std::vector<LoggedFrame> readCandumpLog(const std::filesystem::path& path) {
@@ -54,15 +79,11 @@ std::vector<LoggedFrame> readCandumpLog(const std::filesystem::path& path) {
   while (std::getline(in, text)) {
     ++n;
     if (text.empty()) continue;
-    auto fail = [&](const std::string& why) { throw ConfigError(path.string() + ":" + std::to_string(n), why); };
-    long long sec = 0, usec = 0;
-    char channel[32] = {}, frame[160] = {};
-    int used = 0;
-    if (std::sscanf(text.c_str(), "(%lld.%6lld) %31s %159s%n", &sec, &usec, channel, frame, &used) != 4)
-      fail("expected '(sec.usec) CHANNEL ID#DATA'");
-    const auto parsed = fromCandump(frame);
-    if (!parsed) fail(std::string("malformed frame '") + frame + "'");
-    out.push_back({SimTime::us(sec * 1'000'000 + usec), channel, *parsed, n});
+    LoggedFrame lf;
+    lf.line = n;
+    if (!parseLine(text, lf))
+      throw ConfigError(path.string() + ":" + std::to_string(n), "expected '(sec.usec) CHANNEL ID#DATA', got '" + text + "'");
+    out.push_back(std::move(lf));
   }
   return out;
 }

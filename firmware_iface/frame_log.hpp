@@ -36,7 +36,8 @@ class FrameLog {
   FrameLog& operator=(const FrameLog&) = delete;
 
   void write(SimTime sim, std::int64_t wall_ns, Direction dir, const CanFrame& frame);
-  void flush();
+  // Pushes everything to the files; false when any write failed (a full disk): the log is short.
+  bool flush();
   std::uint64_t frames() const { return frames_; }
 
  private:

@@ -24,6 +24,10 @@ class InprocEnd final : public Transport {
 
   IoStatus send(const CanFrame& frame) override {
     std::lock_guard lock(link_->mu);
+    if (!sendable(frame)) {
+      ++stats_.send_failures;
+      return IoStatus::Error;
+    }
     if (!link_->open[1 - side_] && link_->opened == 2) {
       ++stats_.send_failures;
       return IoStatus::Closed;

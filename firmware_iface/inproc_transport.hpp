@@ -2,8 +2,8 @@
 // inproc://NAME — two ends of a queue pair inside one process, for the in-process firmware.
 // The hub that owns the named links is an object the bench run creates (no global registry):
 // the first open of a name gets one end, the second the other, a third is refused. Safe to use
-// from two threads; the in-process firmware runs in the bench's thread, so its frames move
-// exactly at the lockstep's step boundaries.
+// from two threads. An in-process firmware in the bench's own thread runs its step between
+// LockstepBench::begin() and finish(), so its frames move exactly at the step boundaries.
 
 #include <condition_variable>
 #include <deque>

@@ -9,6 +9,7 @@ namespace hil::fwif {
 static_assert(sizeof(can_frame) == kClassicMtu && sizeof(canfd_frame) == kFdMtu);
 
 std::size_t toKernel(const CanFrame& f, std::span<std::uint8_t> out) {
+  if (!sendable(f) || out.size() < kFdMtu) return 0;
   canid_t id = f.extended ? (f.id & CAN_EFF_MASK) | CAN_EFF_FLAG : f.id & CAN_SFF_MASK;
   if (f.rtr && !f.fd) id |= CAN_RTR_FLAG;
   if (f.fd) {

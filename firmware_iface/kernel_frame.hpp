@@ -14,7 +14,8 @@ namespace hil::fwif {
 inline constexpr std::size_t kClassicMtu = 16;
 inline constexpr std::size_t kFdMtu = 72;
 
-// Writes the frame's kernel layout into `out` (at least kFdMtu bytes); returns the size used.
+// Writes the frame's kernel layout into `out` (at least kFdMtu bytes); returns the size used,
+// or 0 for a frame that is not sendable().
 std::size_t toKernel(const CanFrame& f, std::span<std::uint8_t> out);
 // Reads a 16- or 72-byte kernel frame; nullopt for any other size or an impossible length.
 // Error frames (CAN_ERR_FLAG) come back with `error` set.

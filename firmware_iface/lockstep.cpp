@@ -1,12 +1,23 @@
 #include "firmware_iface/lockstep.hpp"
 
-#include <cassert>
+#include <algorithm>
 #include <cmath>
+#include <stdexcept>
+
+#include "common/error.hpp"
 
 namespace hil::fwif {
 
 LockstepBench::LockstepBench(Transport& link, const Catalogue& catalogue, LockstepOptions options)
-    : link_(link), catalogue_(catalogue), options_(options) {}
+    : link_(link), catalogue_(catalogue), options_(options) {
+  const Signal* sync = catalogue.signalOf(Group::Sync, 0);
+  const Signal* done = catalogue.signalOf(Group::StepDone, 0);
+  if (sync == nullptr || done == nullptr || catalogue.signalOf(Group::StepDone, 1) == nullptr)
+    throw ConfigError("signals.sync", "lockstep needs sync.time_us, step_done.time_us and step_done.next_wakeup_us bound");
+  // The time wraps at the narrower of the two fields (robot.dbc: 40 bits, 12.7 days).
+  const int bits = std::min(sync->length, done->length);
+  time_mask_ = bits >= 64 ? ~0ULL : (std::uint64_t{1} << bits) - 1;
+}
 
 static StepOutcome::Status statusOf(IoStatus s) {
   switch (s) {
@@ -17,17 +28,29 @@ static StepOutcome::Status statusOf(IoStatus s) {
 }
 
 StepOutcome LockstepBench::step(SimTime t, std::span<const CanFrame> inputs) {
-  assert(t >= reached_);
-  StepOutcome out;
+  if (const StepOutcome::Status s = begin(t, inputs); s != StepOutcome::Status::Done) return {s, {}, SimTime::max()};
+  return finish();
+}
+
+StepOutcome::Status LockstepBench::begin(SimTime t, std::span<const CanFrame> inputs) {
+  if (t < reached_ || t < pending_)
+    throw std::invalid_argument("LockstepBench: stop at " + t.str() + " is before the last one");
   batch_.assign(inputs.begin(), inputs.end());
   CanFrame sync;
-  catalogue_.encode(Group::Sync, {static_cast<double>(static_cast<std::uint64_t>(t.count()) & kLockstepTimeMask)}, sync);
+  catalogue_.encode(Group::Sync, {static_cast<double>(static_cast<std::uint64_t>(t.count()) & time_mask_)}, sync);
   batch_.push_back(sync);
-  if (const IoStatus s = link_.sendAll(batch_); s != IoStatus::Ok) {
-    out.status = statusOf(s);
-    return out;
-  }
+  pending_ = t;
   ++exchanges_;
+  const IoStatus s = link_.sendAll(batch_);
+  begun_ = s == IoStatus::Ok;
+  return begun_ ? StepOutcome::Status::Done : statusOf(s);
+}
+
+StepOutcome LockstepBench::finish() {
+  StepOutcome out;
+  if (!begun_) throw std::invalid_argument("LockstepBench::finish without begin");
+  begun_ = false;
+  const SimTime t = pending_;
   const auto deadline = std::chrono::steady_clock::now() + options_.step_timeout;
   for (;;) {
     const auto left = std::chrono::duration_cast<std::chrono::microseconds>(deadline - std::chrono::steady_clock::now());
@@ -44,7 +67,7 @@ StepOutcome LockstepBench::step(SimTime t, std::span<const CanFrame> inputs) {
     GroupValues v{};
     if (catalogue_.decode(r.frame, g, v) == DecodeStatus::Ok && g == Group::StepDone) {
       const auto echoed = static_cast<std::uint64_t>(std::llround(v[0]));
-      if (echoed != (static_cast<std::uint64_t>(t.count()) & kLockstepTimeMask)) {
+      if (echoed != (static_cast<std::uint64_t>(t.count()) & time_mask_)) {
         ++stale_;  // an answer to an earlier SYNC, after a timeout
         continue;
       }

@@ -35,10 +35,17 @@ struct StepOutcome {
 
 class LockstepBench {
  public:
+  // Throws ConfigError when the catalogue does not bind SYNC and STEP_DONE's times.
   LockstepBench(Transport& link, const Catalogue& catalogue, LockstepOptions options = {});
 
-  // One stop at simulated time t (never earlier than the last).
+  // One stop at simulated time t: begin() then finish().
   StepOutcome step(SimTime t, std::span<const CanFrame> inputs);
+  // Sends the inputs and SYNC(t); t must not be earlier than the last stop (else
+  // std::invalid_argument). Between begin() and finish() an in-process firmware sharing the
+  // bench's thread runs its step.
+  StepOutcome::Status begin(SimTime t, std::span<const CanFrame> inputs);
+  // Collects the firmware's frames until STEP_DONE(t) or the timeout.
+  StepOutcome finish();
 
   SimTime lastReached() const { return reached_; }  // the last t the firmware confirmed
   std::uint64_t staleStepDones() const { return stale_; }  // STEP_DONEs for another time, ignored
@@ -49,13 +56,14 @@ class LockstepBench {
   const Catalogue& catalogue_;
   LockstepOptions options_;
   std::vector<CanFrame> batch_;  // inputs + SYNC, sent together
+  std::uint64_t time_mask_;      // SYNC/STEP_DONE carry simulated µs modulo 2^bits
+  SimTime pending_ = SimTime::min();  // t of the begin() awaiting its finish()
+  bool begun_ = false;
   SimTime reached_ = SimTime::min();
   std::uint64_t stale_ = 0;
   std::uint64_t exchanges_ = 0;
 };
 
-// The 40-bit time field of SYNC and STEP_DONE: simulated µs modulo 2^40 (12.7 days).
-inline constexpr std::uint64_t kLockstepTimeMask = (std::uint64_t{1} << 40) - 1;
 // NextWakeupUs value meaning "nothing to do until new input".
 inline constexpr std::uint32_t kNoWakeup = 0xFFFFFF;
 

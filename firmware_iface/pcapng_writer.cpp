@@ -89,6 +89,6 @@ void PcapngWriter::write(std::uint32_t interface, std::uint64_t timestamp_us, co
   block(kEnhancedPacket, epb);
 }
 
-void PcapngWriter::flush() { std::fflush(f_); }
+bool PcapngWriter::flush() { return std::fflush(f_) == 0 && std::ferror(f_) == 0; }
 
 }  // namespace hil::fwif

@@ -23,7 +23,7 @@ class PcapngWriter {
   PcapngWriter& operator=(const PcapngWriter&) = delete;
 
   void write(std::uint32_t interface, std::uint64_t timestamp_us, const CanFrame& frame);
-  void flush();
+  bool flush();  // false when a write failed
 
  private:
   void block(std::uint32_t type, const std::vector<std::uint8_t>& body);

@@ -7,6 +7,7 @@
 #include <termios.h>
 #include <unistd.h>
 
+#include "common/error.hpp"
 #include "firmware_iface/transport.hpp"
 
 namespace hil::fwif {
@@ -32,7 +33,7 @@ static speed_t speedFor(long baud) {
 
 int openSerialPort(const std::string& path, long baud) {
   const speed_t speed = speedFor(baud);
-  if (speed == B0) throw TransportError("slcan://" + path + ": unsupported baud rate " + std::to_string(baud));
+  if (speed == B0) throw ConfigError("link", "slcan://" + path + ": unsupported baud rate " + std::to_string(baud));
   const int fd = ::open(path.c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK | O_CLOEXEC);
   if (fd < 0) throw TransportError("slcan://" + path + ": open: " + std::strerror(errno));
   termios t{};

@@ -100,6 +100,7 @@ double SignalCodec::fromBits(const Layout& l, std::uint64_t bits) const {
   if (l.type == ValueType::Float32)
     return static_cast<double>(std::bit_cast<float>(static_cast<std::uint32_t>(bits))) * l.factor + l.offset;
   if (l.type == ValueType::Float64) return std::bit_cast<double>(bits) * l.factor + l.offset;
+  if (!l.is_signed) return static_cast<double>(bits) * l.factor + l.offset;  // all 64 bits may be set
   return static_cast<double>(signExtend(l, bits)) * l.factor + l.offset;
 }
 
@@ -113,7 +114,12 @@ int SignalCodec::encode(std::span<const double> physical, CanFrame& out) const {
   std::uint64_t le = 0, be = 0;
   for (std::size_t i = 0; i < layout_.size() && i < physical.size(); ++i) {
     const Layout& l = layout_[i];
-    if (l.mux_source >= 0 && std::llround(physical[static_cast<std::size_t>(l.mux_source)]) != l.mux_value) continue;
+    if (l.mux_source >= 0) {  // present only when the multiplexor's raw value selects it
+      const auto m = static_cast<std::size_t>(l.mux_source);
+      if (m >= physical.size()) continue;
+      const Layout& ml = layout_[m];
+      if (std::llround((physical[m] - ml.offset) / ml.factor) != l.mux_value) continue;
+    }
     bool sat = false;
     const std::uint64_t bits = toBits(l, physical[i], sat);
     saturated += sat;
@@ -132,12 +138,12 @@ int SignalCodec::encode(std::span<const double> physical, CanFrame& out) const {
 }
 
 std::int64_t SignalCodec::raw(const CanFrame& in, std::size_t signal) const {
-  const Layout& l = layout_[signal];
+  const Layout& l = layout_.at(signal);
   return signExtend(l, extract(in, l));
 }
 
 double SignalCodec::physical(const CanFrame& in, std::size_t signal) const {
-  const Layout& l = layout_[signal];
+  const Layout& l = layout_.at(signal);
   if (l.mux_source >= 0 && raw(in, static_cast<std::size_t>(l.mux_source)) != l.mux_value)
     return std::numeric_limits<double>::quiet_NaN();
   return fromBits(l, extract(in, l));

@@ -22,7 +22,7 @@ class SignalCodec {
   int encode(std::span<const double> physical, CanFrame& out) const;
   // Reads every signal; multiplexed signals not present in this frame read NaN.
   void decode(const CanFrame& in, std::span<double> physical) const;
-  // The raw (unscaled) value of one signal.
+  // The raw (unscaled) value of one signal; std::out_of_range for a signal index it lacks.
   std::int64_t raw(const CanFrame& in, std::size_t signal) const;
   double physical(const CanFrame& in, std::size_t signal) const;
 

@@ -15,7 +15,7 @@ SignalMap SignalMap::robotDefault() {
   SignalMap m;
   for (const GroupInfo& g : groups())
     for (const BenchSignal& s : g.signals)
-      m.bindings[std::string(s.name)] = {std::string(g.dbc_message), std::string(s.dbc_signal), 1.0, 0.0,
+      m.bindings[std::string(s.name)] = {std::string(g.dbc_message), std::string(s.dbc_signal), 1.0, false, 0.0,
                                          std::nullopt, "robot.dbc"};
   return m;
 }
@@ -64,6 +64,7 @@ SignalBinding parseBinding(const Located& at, const std::string& key, const YAML
         if (!splitTarget(x.as<std::string>(), b)) at.fail(x, key + ".signal", "expected MESSAGE.SIGNAL");
       } else if (k == "scale") {
         b.scale = x.as<double>();
+        b.explicit_scale = true;
         if (!std::isfinite(b.scale) || b.scale == 0.0) at.fail(x, key + ".scale", "must be finite and non-zero");
       } else if (k == "offset") {
         b.offset = x.as<double>();

@@ -15,6 +15,7 @@ struct SignalBinding {
   std::string message;          // DBC message name
   std::string signal;           // DBC signal name
   double scale = 1.0;           // dbc value = bench value · scale + offset
+  bool explicit_scale = false;  // the map gave scale: (then differing units are the map's business)
   double offset = 0.0;
   std::optional<std::string> unit;  // the DBC side's unit, converted from the bench's canonical one
   std::string where;            // "file:line" of the binding, for error messages

@@ -3,6 +3,7 @@
 #include <cerrno>
 #include <cstring>
 
+#include <fcntl.h>
 #include <unistd.h>
 
 #include "common/error.hpp"
@@ -30,11 +31,14 @@ SlcanTransport::SlcanTransport(const LinkUrl& url)
       throw TransportError(url.text + ": cannot write to the adapter");
     }
     open_ = true;
+    opening_replies_ = 3;  // C may be refused (BELL) by a closed adapter; that is no error
   }
 }
 
 SlcanTransport::SlcanTransport(int fd, Role role, std::string url)
-    : fd_(fd), url_(std::move(url)), role_(role), open_(role == Role::Host), write_timeout_(1000) {}
+    : fd_(fd), url_(std::move(url)), role_(role), open_(role == Role::Host), write_timeout_(1000) {
+  ::fcntl(fd_, F_SETFL, ::fcntl(fd_, F_GETFL) | O_NONBLOCK);  // every wait has a deadline
+}
 
 SlcanTransport::~SlcanTransport() {
   if (fd_ >= 0 && role_ == Role::Host) writeAll("C\r");
@@ -62,6 +66,10 @@ IoStatus SlcanTransport::writeAll(const std::string& bytes) {
 
 IoStatus SlcanTransport::send(const CanFrame& frame) {
   if (fd_ < 0) return IoStatus::Closed;
+  if (!sendable(frame)) {
+    ++stats_.send_failures;
+    return IoStatus::Error;
+  }
   const IoStatus s = writeAll(encodeSlcan(frame));
   if (s == IoStatus::Ok) ++stats_.sent;
   else ++stats_.send_failures;
@@ -99,8 +107,17 @@ void SlcanTransport::handle(const SlcanLine& line) {
       else if (line.text != "z" && line.text != "Z") ++stats_.protocol_errors;  // z/Z: transmit acks
       return;
     case SlcanLine::Kind::Ok:
+      if (opening_replies_ > 0) --opening_replies_;
       return;
     case SlcanLine::Kind::Bell:
+      if (opening_replies_ > 0) {
+        --opening_replies_;
+      } else if (role_ == Role::Host) {
+        ++stats_.send_failures;  // the adapter refused a frame (its transmit FIFO was full)
+      } else {
+        ++stats_.protocol_errors;
+      }
+      return;
     case SlcanLine::Kind::Bad:
       ++stats_.protocol_errors;
       return;
@@ -126,6 +143,8 @@ Received SlcanTransport::receive(std::chrono::microseconds timeout) {
       lines_.clear();
       reader_.feed({buf, static_cast<std::size_t>(n)}, lines_);
       for (const SlcanLine& l : lines_) handle(l);
+      // A stream of garbage must not keep us past the deadline.
+      if (frames_.empty() && std::chrono::steady_clock::now() >= deadline) return {};
       continue;
     }
     if (n < 0 && (errno == EAGAIN || errno == EINTR)) continue;

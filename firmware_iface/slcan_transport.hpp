@@ -41,6 +41,7 @@ class SlcanTransport final : public Transport {
   std::string url_;
   Role role_;
   bool open_;  // the CAN channel (O … C), as the device sees it
+  int opening_replies_ = 0;  // host: replies to C, Sn, O still expected
   std::chrono::milliseconds write_timeout_;
   SlcanReader reader_;
   std::vector<SlcanLine> lines_;

@@ -1,6 +1,7 @@
 #include "firmware_iface/socketcan_transport.hpp"
 
 #include <array>
+#include <charconv>
 #include <cerrno>
 #include <cstring>
 #include <vector>
@@ -38,12 +39,15 @@ static std::vector<can_filter> parseFilters(const LinkUrl& url) {
     const std::size_t comma = spec.find(',', pos);
     const std::string item = spec.substr(pos, comma == std::string::npos ? std::string::npos : comma - pos);
     const std::size_t colon = item.find(':');
-    char* end = nullptr;
-    can_filter f{};
+    auto hex = [&](const std::string& s) {
+      canid_t v = 0;
+      const auto r = std::from_chars(s.data(), s.data() + s.size(), v, 16);
+      if (s.empty() || r.ec != std::errc() || r.ptr != s.data() + s.size())
+        throw ConfigError("link", "'" + url.text + "': filter " + item + " is not hex id:mask");
+      return v;
+    };
     if (colon == std::string::npos) throw ConfigError("link", "'" + url.text + "': filter " + item + " is not id:mask");
-    f.can_id = static_cast<canid_t>(std::strtoul(item.substr(0, colon).c_str(), &end, 16));
-    f.can_mask = static_cast<canid_t>(std::strtoul(item.substr(colon + 1).c_str(), &end, 16));
-    out.push_back(f);
+    out.push_back({hex(item.substr(0, colon)), hex(item.substr(colon + 1))});
     if (comma == std::string::npos) break;
     pos = comma + 1;
   }
@@ -95,6 +99,10 @@ IoStatus SocketCanTransport::send(const CanFrame& frame) {
   }
   std::array<std::uint8_t, kFdMtu> buf{};
   const std::size_t n = toKernel(frame, buf);
+  if (n == 0) {
+    ++stats_.send_failures;
+    return IoStatus::Error;
+  }
   const auto deadline = std::chrono::steady_clock::now() + write_timeout_;
   for (;;) {
     const ssize_t r = ::write(fd_, buf.data(), n);
@@ -102,6 +110,7 @@ IoStatus SocketCanTransport::send(const CanFrame& frame) {
       ++stats_.sent;
       return IoStatus::Ok;
     }
+    if (r < 0 && errno == EINTR) continue;
     // ENOBUFS: the interface's transmit queue is full; wait for room until the deadline.
     if (r < 0 && (errno == ENOBUFS || errno == EAGAIN)) {
       const auto left = std::chrono::duration_cast<std::chrono::microseconds>(deadline - std::chrono::steady_clock::now());
@@ -151,12 +160,9 @@ Received SocketCanTransport::receive(std::chrono::microseconds timeout) {
       }
     }
     const auto k = fromKernel({buf.data(), static_cast<std::size_t>(n)});
-    if (!k) {
-      ++stats_.protocol_errors;
-      continue;
-    }
-    if (k->error) {
-      ++stats_.error_frames;
+    if (!k || k->error) {
+      ++(k ? stats_.error_frames : stats_.protocol_errors);
+      if (std::chrono::steady_clock::now() >= deadline) return {};  // a storm of them must not hold us
       continue;
     }
     ++stats_.received;

@@ -43,8 +43,11 @@ class Transport {
   virtual ~Transport() = default;
   virtual IoStatus send(const CanFrame& frame) = 0;
   // Sends frames in order; a link that can hand them over in one go (unix: sendmmsg) does, so
-  // the peer wakes once for them all. Stops at the first failure.
+  // the peer wakes once for them all. A batch with a frame no bus carries sends nothing (Error);
+  // otherwise it stops at the first failure.
   virtual IoStatus sendAll(std::span<const CanFrame> frames) {
+    for (const CanFrame& f : frames)
+      if (!sendable(f)) return send(f);  // refused and counted like a single bad frame
     for (const CanFrame& f : frames)
       if (const IoStatus s = send(f); s != IoStatus::Ok) return s;
     return IoStatus::Ok;

@@ -6,7 +6,9 @@
 #include <cstring>
 #include <thread>
 
+#include <fcntl.h>
 #include <sys/socket.h>
+#include <sys/stat.h>
 #include <sys/un.h>
 #include <unistd.h>
 
@@ -41,13 +43,16 @@ std::unique_ptr<UnixTransport> UnixTransport::connect(const std::string& path, s
   const sockaddr_un a = address(path);
   const auto deadline = std::chrono::steady_clock::now() + retry_for;
   for (;;) {
-    const int fd = ::socket(AF_UNIX, SOCK_SEQPACKET | SOCK_CLOEXEC, 0);
+    // Non-blocking: with the listener's backlog full, a blocking connect would wait for ever.
+    const int fd = ::socket(AF_UNIX, SOCK_SEQPACKET | SOCK_CLOEXEC | SOCK_NONBLOCK, 0);
     if (fd < 0) throw TransportError("unix://" + path + ": socket: " + std::strerror(errno));
-    if (::connect(fd, reinterpret_cast<const sockaddr*>(&a), sizeof a) == 0)
+    if (::connect(fd, reinterpret_cast<const sockaddr*>(&a), sizeof a) == 0) {
+      ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);  // receives block under SO_RCVTIMEO
       return std::make_unique<UnixTransport>(fd, "unix://" + path, send_timeout);
+    }
     const int err = errno;
     ::close(fd);
-    const bool not_yet = err == ENOENT || err == ECONNREFUSED;
+    const bool not_yet = err == ENOENT || err == ECONNREFUSED || err == EAGAIN;
     if (!not_yet || std::chrono::steady_clock::now() >= deadline)
       throw TransportError("unix://" + path + ": connect: " + std::strerror(err));
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
@@ -62,20 +67,28 @@ std::pair<std::unique_ptr<UnixTransport>, std::unique_ptr<UnixTransport>> UnixTr
           std::make_unique<UnixTransport>(sv[1], "unix://pair/1", std::chrono::seconds(1))};
 }
 
+IoStatus UnixTransport::failed(int err) {
+  ++stats_.send_failures;
+  stats_.last_errno = err;
+  if (err == EPIPE || err == ECONNRESET || err == ENOTCONN) return IoStatus::Closed;
+  if (err == EAGAIN || err == EWOULDBLOCK) return IoStatus::Timeout;  // the peer stopped reading
+  return IoStatus::Error;
+}
+
 IoStatus UnixTransport::send(const CanFrame& frame) {
   if (fd_ < 0) return IoStatus::Closed;
   std::array<std::uint8_t, kFdMtu> buf{};
   const std::size_t n = toKernel(frame, buf);
-  const ssize_t r = ::send(fd_, buf.data(), n, MSG_NOSIGNAL);
-  if (r == static_cast<ssize_t>(n)) {
-    ++stats_.sent;
-    return IoStatus::Ok;
+  if (n == 0) return failed(EINVAL);
+  for (;;) {
+    const ssize_t r = ::send(fd_, buf.data(), n, MSG_NOSIGNAL);
+    if (r == static_cast<ssize_t>(n)) {
+      ++stats_.sent;
+      return IoStatus::Ok;
+    }
+    if (r < 0 && errno == EINTR) continue;
+    return failed(r < 0 ? errno : EIO);
   }
-  ++stats_.send_failures;
-  stats_.last_errno = errno;
-  if (errno == EPIPE || errno == ECONNRESET || errno == ENOTCONN) return IoStatus::Closed;
-  if (errno == EAGAIN || errno == EWOULDBLOCK) return IoStatus::Timeout;  // the peer stopped reading
-  return IoStatus::Error;
 }
 
 IoStatus UnixTransport::sendAll(std::span<const CanFrame> frames) {
@@ -88,12 +101,14 @@ IoStatus UnixTransport::sendAll(std::span<const CanFrame> frames) {
     const std::size_t n = std::min(frames.size(), kBatch);
     for (std::size_t i = 0; i < n; ++i) {
       iov[i] = {bufs[i].data(), toKernel(frames[i], bufs[i])};
+      if (iov[i].iov_len == 0) return failed(EINVAL);  // nothing of a bad batch goes out
       msgs[i] = {};
       msgs[i].msg_hdr.msg_iov = &iov[i];
       msgs[i].msg_hdr.msg_iovlen = 1;
     }
     const int sent = ::sendmmsg(fd_, msgs.data(), static_cast<unsigned>(n), MSG_NOSIGNAL);
-    if (sent <= 0) return send(frames.front());  // report the failure of the first one
+    if (sent < 0 && errno == EINTR) continue;
+    if (sent <= 0) return failed(sent < 0 ? errno : EIO);
     stats_.sent += static_cast<std::uint64_t>(sent);
     frames = frames.subspan(static_cast<std::size_t>(sent));
   }
@@ -149,11 +164,25 @@ Received UnixTransport::receive(std::chrono::microseconds timeout) {
   }
 }
 
+// A socket file left by a bench that died is removed; anything else at the path (a file, a
+// directory, a live listener) is an error, never deleted.
+static void removeStaleSocket(const std::string& path, const sockaddr_un& a) {
+  struct stat st{};
+  if (::lstat(path.c_str(), &st) != 0) return;  // nothing there
+  if (!S_ISSOCK(st.st_mode)) throw TransportError("unix://" + path + ": exists and is not a socket");
+  const int probe = ::socket(AF_UNIX, SOCK_SEQPACKET | SOCK_CLOEXEC | SOCK_NONBLOCK, 0);
+  const bool live = probe >= 0 && ::connect(probe, reinterpret_cast<const sockaddr*>(&a), sizeof a) == 0;
+  const int err = errno;
+  if (probe >= 0) ::close(probe);
+  if (live || (err != ECONNREFUSED && err != ENOENT)) throw TransportError("unix://" + path + ": in use by a running bench");
+  ::unlink(path.c_str());
+}
+
 UnixListener::UnixListener(std::string path) : path_(std::move(path)), fd_(-1) {
   const sockaddr_un a = address(path_);
+  removeStaleSocket(path_, a);
   fd_ = ::socket(AF_UNIX, SOCK_SEQPACKET | SOCK_CLOEXEC, 0);
   if (fd_ < 0) throw TransportError(url() + ": socket: " + std::strerror(errno));
-  ::unlink(path_.c_str());
   if (::bind(fd_, reinterpret_cast<const sockaddr*>(&a), sizeof a) != 0 || ::listen(fd_, 1) != 0) {
     const int err = errno;
     posix::closeFd(fd_);
@@ -162,8 +191,8 @@ UnixListener::UnixListener(std::string path) : path_(std::move(path)), fd_(-1) {
 }
 
 UnixListener::~UnixListener() {
+  if (fd_ >= 0) ::unlink(path_.c_str());  // ours: we bound it
   posix::closeFd(fd_);
-  ::unlink(path_.c_str());
 }
 
 std::unique_ptr<UnixTransport> UnixListener::accept(std::chrono::milliseconds timeout) {

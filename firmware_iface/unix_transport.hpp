@@ -40,6 +40,7 @@ class UnixTransport final : public Transport {
 
  private:
   bool armReceiveTimeout(std::chrono::microseconds left);
+  IoStatus failed(int err);  // counts a failed send and maps errno to a status
 
   int fd_;
   std::string url_;

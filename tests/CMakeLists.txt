@@ -86,7 +86,7 @@ hil_external_test(PythonCanReadsTheCandumpLog
 hil_external_test(TsharkDecodesThePcapng
   ${HIL_EXT}/check_tshark.sh ${HIL_EXT_OUT}/frames.pcapng ${HIL_EXT_OUT}/frames.jsonl)
 hil_external_test(CanUtilsLog2ascConvertsTheLog
-  ${HIL_EXT}/check_log2asc.sh ${HIL_EXT_OUT}/frames.log ${HIL_EXT_OUT}/frames.jsonl)
+  /usr/bin/python3 ${HIL_EXT}/check_log2asc.py ${HIL_EXT_OUT}/frames.wall.log ${HIL_EXT_OUT}/frames.jsonl)
 hil_external_test(CandiedDecodesLikeTheCodec
   node ${HIL_EXT}/check_candied.mjs ${PROJECT_SOURCE_DIR}/firmware_iface/robot.dbc ${HIL_EXT_OUT}/frames.jsonl)
 hil_external_test(PythonCanSlcanExchangesFramesBothWays

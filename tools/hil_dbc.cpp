@@ -75,6 +75,23 @@ std::string hex(const CanFrame& f) {
   return s;
 }
 
+// A frame of a kind robot.dbc has none of: 29-bit, CAN FD (with and without bit-rate switch),
+// remote request; random identifier and payload.
+CanFrame otherFrame(int i, hil::Rng& rng) {
+  CanFrame f;
+  switch ((i / 5) % 4) {
+    case 0: f.extended = true; break;
+    case 1: f.fd = true; f.brs = true; break;
+    case 2: f.fd = true; f.extended = true; break;
+    default: f.rtr = true; break;
+  }
+  f.id = static_cast<std::uint32_t>(rng.below(f.extended ? 0x20000000u : 0x800u));
+  f.len = f.fd ? fdLengthFor(rng.below(65)) : static_cast<std::uint8_t>(rng.below(9));
+  if (!f.rtr)
+    for (std::size_t k = 0; k < f.len; ++k) f.data[k] = static_cast<std::uint8_t>(rng.below(256));
+  return f;
+}
+
 int synth(const std::string& dir, int count, std::uint64_t seed) {
   const Dbc dbc = parseDbc(robotDbcText(), "robot.dbc");
   std::filesystem::create_directories(dir);
@@ -83,22 +100,33 @@ int synth(const std::string& dir, int count, std::uint64_t seed) {
   if (json == nullptr) throw std::runtime_error(dir + "/frames.jsonl: cannot create");
   hil::Rng rng(seed);
   for (int i = 0; i < count; ++i) {
-    const Message& m = dbc.messages[rng.below(dbc.messages.size())];
-    const SignalCodec codec(m);
-    std::vector<double> values;
-    for (const Signal& s : m.signals) values.push_back(rng.uniform(s.minimum, s.maximum));
+    // Mostly catalogue frames; every fifth a frame of a kind robot.dbc lacks (29-bit, FD, remote).
+    const Message* m = i % 5 == 4 ? nullptr : &dbc.messages[rng.below(dbc.messages.size())];
     CanFrame f;
-    codec.encode(values, f);
-    const Direction dir_of = m.sender == "Bench" ? Direction::ToFirmware : Direction::FromFirmware;
+    std::vector<double> values;
+    if (m != nullptr) {
+      for (const Signal& s : m->signals) values.push_back(rng.uniform(s.minimum, s.maximum));
+      SignalCodec(*m).encode(values, f);
+    } else {
+      f = otherFrame(i, rng);
+    }
+    const Direction dir_of = m == nullptr || m->sender == "Bench" ? Direction::ToFirmware : Direction::FromFirmware;
     const hil::SimTime t = hil::SimTime::us(1000 * i + 17);
     log.write(t, 1'700'000'000'000'000'000LL + t.count() * 1000, dir_of, f);
-    std::fprintf(json, "{\"t_us\":%lld,\"channel\":\"%s\",\"id\":%u,\"extended\":%s,\"data\":\"%s\",\"message\":\"%s\",\"signals\":{",
-                 static_cast<long long>(t.count()), std::string(channelName(dir_of)).c_str(), f.id,
-                 f.extended ? "true" : "false", hex(f).c_str(), m.name.c_str());
-    for (std::size_t k = 0; k < m.signals.size(); ++k)
-      std::fprintf(json, "%s\"%s\":%.17g", k ? "," : "", m.signals[k].name.c_str(), codec.physical(f, k));
+    std::fprintf(json,
+                 "{\"t_us\":%lld,\"channel\":\"%s\",\"id\":%u,\"extended\":%s,\"fd\":%s,\"brs\":%s,\"rtr\":%s,"
+                 "\"len\":%u,\"data\":\"%s\",\"message\":\"%s\",\"signals\":{",
+                 static_cast<long long>(t.count()), std::string(channelName(dir_of)).c_str(), f.id, f.extended ? "true" : "false",
+                 f.fd ? "true" : "false", f.brs ? "true" : "false", f.rtr ? "true" : "false", f.len,
+                 f.rtr ? "" : hex(f).c_str(), m ? m->name.c_str() : "");
+    if (m != nullptr) {
+      const SignalCodec codec(*m);
+      for (std::size_t k = 0; k < m->signals.size(); ++k)
+        std::fprintf(json, "%s\"%s\":%.17g", k ? "," : "", m->signals[k].name.c_str(), codec.physical(f, k));
+    }
     std::fprintf(json, "}}\n");
   }
+  if (!log.flush()) throw std::runtime_error(dir + ": writing the logs failed");
   std::fclose(json);
   std::printf("%d frames in %s/frames.{log,wall.log,pcapng,jsonl}\n", count, dir.c_str());
   return 0;

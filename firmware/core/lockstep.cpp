@@ -13,7 +13,9 @@ Frame makeStepDone(std::uint64_t time_us, std::uint64_t next_wakeup_delay_us) {
   f.id = kStepDoneId;
   f.len = 8;
   writeLe(f, 0, 40, time_us);
-  writeLe(f, 40, 24, next_wakeup_delay_us < kNoWakeup ? next_wakeup_delay_us : kNoWakeup);
+  // A wake-up further away than the field holds asks for the latest it can; the firmware asks
+  // again at that stop. Only kNoWakeup itself means "not until new input".
+  writeLe(f, 40, 24, next_wakeup_delay_us < kNoWakeup ? next_wakeup_delay_us : kNoWakeup - 1);
   return f;
 }
 

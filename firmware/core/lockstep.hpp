@@ -16,7 +16,13 @@ inline constexpr std::uint32_t kNoWakeup = 0xFFFFFF;  // nothing to do until new
 
 // True and the 40-bit time when `f` is a SYNC.
 bool parseSync(const Frame& f, std::uint64_t& time_us);
-// STEP_DONE for the SYNC at time_us; the wake-up delay saturates at kNoWakeup.
+// STEP_DONE for the SYNC at time_us, asking to run again after next_wakeup_delay_us (saturating
+// at kNoWakeup − 1, 16.7 s); pass kNoWakeup to wait for input instead.
 Frame makeStepDone(std::uint64_t time_us, std::uint64_t next_wakeup_delay_us);
+inline Frame makeStepDoneWaitingForInput(std::uint64_t time_us) {
+  Frame f = makeStepDone(time_us, 0);
+  writeLe(f, 40, 24, kNoWakeup);
+  return f;
+}
 
 }  // namespace fw

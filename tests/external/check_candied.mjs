@@ -13,6 +13,7 @@ let frames = 0, signals = 0, failures = 0;
 for (const line of readFileSync(jsonlPath, 'utf8').split('\n')) {
   if (!line) continue;
   const f = JSON.parse(line);
+  if (!f.message) continue;  // a frame of a kind robot.dbc has none of
   const bytes = f.data.match(/../g)?.map((h) => parseInt(h, 16)) ?? [];
   const bound = can.decode(can.createFrame(f.extended ? (f.id | 0x80000000) >>> 0 : f.id, bytes, f.extended));
   frames++;

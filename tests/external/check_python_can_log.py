@@ -14,7 +14,11 @@ if len(got) != len(expected):
 for i, (m, e) in enumerate(zip(got, expected)):
     if m.arbitration_id != e["id"] or m.is_extended_id != e["extended"]:
         errors.append(f"frame {i}: id {m.arbitration_id:#x} ext={m.is_extended_id}, expected {e['id']:#x}")
-    if m.data.hex().upper() != e["data"]:
+    if m.is_fd != e["fd"] or m.bitrate_switch != e["brs"] or m.is_remote_frame != e["rtr"]:
+        errors.append(f"frame {i}: fd={m.is_fd} brs={m.bitrate_switch} rtr={m.is_remote_frame}, expected {e}")
+    if m.dlc != e["len"]:
+        errors.append(f"frame {i}: length {m.dlc} expected {e['len']}")
+    if not m.is_remote_frame and m.data.hex().upper() != e["data"]:
         errors.append(f"frame {i}: data {m.data.hex()} expected {e['data']}")
     if abs(m.timestamp - e["t_us"] / 1e6) > 1e-7:
         errors.append(f"frame {i}: timestamp {m.timestamp} expected {e['t_us'] / 1e6}")

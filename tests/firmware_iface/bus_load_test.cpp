@@ -27,6 +27,13 @@ TEST(BusLoad, RobotCatalogueStaysUnderFortyPercentAtOneMegabit) {
   std::printf("\n");
   EXPECT_LT(load.fraction, 0.40);
   EXPECT_EQ(load.event.size(), 3u);  // SYNC, BENCH_CONTROL, STEP_DONE
+  // On a real bus in lockstep, add one SYNC and one STEP_DONE per stop; the bench stops at
+  // least every 5 ms (the encoders' and the control loop's period).
+  const double stops_per_s = 200.0;
+  const double lockstep = stops_per_s * (worstCaseFrameBits(dbc.find("SYNC")->dlc, false) +
+                                         worstCaseFrameBits(dbc.find("STEP_DONE")->dlc, false));
+  std::printf("  with lockstep at %.0f stops/s: %.2f %%\n", stops_per_s, 100.0 * (load.bits_per_s + lockstep) / 1e6);
+  EXPECT_LT((load.bits_per_s + lockstep) / 1e6, 0.40);
   // The camera's detections are counted at their burst size.
   for (const MessageLoad& m : load.periodic)
     if (m.name == "CAMERA_DETECTION") {

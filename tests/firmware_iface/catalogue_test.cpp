@@ -121,13 +121,21 @@ TEST(Catalogue, RejectsMapsThatCannotWorkNamingTheLine) {
   EXPECT_EQ(errorOf("version: 1\nsignals:\n  wheel_cmd.left_rpm: MOTOR.LeftSpeed\n  wheel_cmd.right_rpm: ODOMETRY.R\n"),
             "m.yaml:4: signals.wheel_cmd.right_rpm: group wheel_cmd is already bound to MOTOR; a group maps onto one message");
   EXPECT_EQ(errorOf("version: 1\nsignals:\n  wheel_cmd.left_rpm: {signal: MOTOR.LeftSpeed, unit: furlong}\n"),
-            "m.yaml:3: signals.wheel_cmd.left_rpm.unit: cannot convert rpm to furlong");
+            "m.yaml:3: signals.wheel_cmd.left_rpm.unit: cannot convert rpm to furlong (give scale: instead)");
   EXPECT_EQ(errorOf("version: 1\nsignals:\n  encoders.left_counts: ODOMETRY.L\n"),
             "signals.wheel_cmd: the firmware's wheel command must be bound: the bench cannot drive without it");
   EXPECT_EQ(errorOf("version: 1\nsignals:\n  wheel_cmd.left_rpm: {signal: MOTOR.LeftSpeed, gain: 2}\n"),
             "m.yaml:3:49: signals.wheel_cmd.left_rpm.gain: unknown key (expected signal, scale, offset, unit)");
   EXPECT_EQ(errorOf("version: 2\nsignals: {}\n"), "m.yaml:1:1: version: must be 1");
   EXPECT_NE(errorOf("version: 1\nsignals: [\n").find("m.yaml:"), std::string::npos);
+}
+
+TEST(Catalogue, UnknownUnitPairsNeedAnExplicitScale) {
+  const std::string dbc = "BO_ 1 M: 4 F\n SG_ L : 0|16@1- (1,0) [-1000|1000] \"U/min\" B\n"
+                          " SG_ R : 16|16@1- (1,0) [-1000|1000] \"U/min\" B\n";
+  auto build = [&](const std::string& map) { return Catalogue(parseDbc(dbc), parseSignalMap(map, "m.yaml")); };
+  EXPECT_THROW(build("version: 1\nsignals:\n  wheel_cmd.left_rpm: M.L\n"), ConfigError);
+  EXPECT_NO_THROW(build("version: 1\nsignals:\n  wheel_cmd.left_rpm: {signal: M.L, scale: 1}\n"));
 }
 
 TEST(Catalogue, ConvertsTheUnitsItKnows) {

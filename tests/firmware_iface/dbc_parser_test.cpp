@@ -124,6 +124,20 @@ INSTANTIATE_TEST_SUITE_P(
         Bad{"BO_ 100 A: 8 ECU\n SG_ S : 0|8@1+ (1,0) [0|1e999] \"\" X\n", 2, 26, "malformed number"},
         Bad{"BO_ 100 A: 8 ECU\nBO_TX_BU_ 100 : ECU\n", 2, 1, "without its closing ';'"}));
 
+TEST(DbcParser, DropsCanDbsIndependentSignalsMessageAndReadsAByteOrderMark) {
+  const Dbc dbc = parseDbc("\xEF\xBB\xBF" "BO_ 3221225472 VECTOR__INDEPENDENT_SIG_MSG: 0 Vector__XXX\n"
+                           " SG_ Orphan : 0|8@1+ (1,0) [0|0] \"\" Vector__XXX\n"
+                           "BO_ 100 M: 8 ECU\n SG_ S : 0|8@1+ (1,0) [0|255] \"\" X\n");
+  ASSERT_EQ(dbc.messages.size(), 1u);
+  EXPECT_EQ(dbc.messages[0].signals.size(), 1u);
+}
+
+TEST(DbcParser, RefusesExtendedMultiplexingRatherThanDecodingItWrongly) {
+  EXPECT_THROW(parseDbc("BO_ 100 M: 8 ECU\n SG_ A M : 0|8@1+ (1,0) [0|1] \"\" X\n SG_ B m1M : 8|8@1+ (1,0) [0|1] \"\" X\n"),
+               DbcError);
+  EXPECT_THROW(parseDbc("BO_ 100 M: 8 ECU\n SG_ A M : 0|8@1+ (1,0) [0|1] \"\" X\nSG_MUL_VAL_ 100 A A 1-1;\n"), DbcError);
+}
+
 TEST(DbcParser, ReportsAMissingFile) {
   EXPECT_THROW(loadDbc("/nonexistent/x.dbc"), DbcError);
 }

@@ -23,12 +23,12 @@ std::filesystem::path tempDir() {
 }
 
 TEST(CanFrameText, CandumpFormRoundTrips) {
-  for (const char* text : {"123#DEADBEEF", "12345678#00", "7FF#", "123#R", "00000100##1AABBCCDDEEFF0011", "001##0"}) {
+  for (const char* text : {"123#DEADBEEF", "12345678#00", "7FF#", "123#R", "321#R4", "00000100##1AABBCCDDEEFF0011", "001##0"}) {
     const auto f = fromCandump(text);
     ASSERT_TRUE(f) << text;
     EXPECT_EQ(toCandump(*f), text);
   }
-  for (const char* bad : {"12#00", "800#00", "123#0", "123#GG", "123#001122334455667788", "123##", "123##1001"})
+  for (const char* bad : {"12#00", "800#00", "123#0", "123#GG", "123#001122334455667788", "123##", "123##1001", "123#R9", "123#R44"})
     EXPECT_FALSE(fromCandump(bad)) << bad;
 }
 
@@ -77,6 +77,13 @@ TEST(FrameLog, ReadingAMalformedLogNamesTheLine) {
     FAIL();
   } catch (const ConfigError& e) {
     EXPECT_EQ(e.key(), (dir / "bad.log").string() + ":2");
+  }
+  for (const char* line : {"(1.5) b2f 080#12", "(1.000500) b2f 080#12 extra", "(1.000500)b2f 080#12", "1.000500 b2f 080#12"}) {
+    {
+      std::ofstream out(dir / "bad.log");
+      out << line << "\n";
+    }
+    EXPECT_THROW(readCandumpLog(dir / "bad.log"), ConfigError) << line;
   }
   std::filesystem::remove_all(dir);
 }

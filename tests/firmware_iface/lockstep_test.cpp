@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 
 #include "firmware/core/lockstep.hpp"
+#include "common/error.hpp"
+#include "firmware_iface/dbc_parser.hpp"
 #include "firmware_iface/inproc_transport.hpp"
 #include "firmware_iface/unix_transport.hpp"
 
@@ -111,7 +113,7 @@ TEST(Lockstep, IgnoresAStepDoneForAnotherTime) {
   const Catalogue cat = Catalogue::robot();
   auto [bench_end, fw_end] = UnixTransport::pair();
   fw_end->send(fromFw(fw::makeStepDone(123, 0)));  // late answer to an old SYNC
-  fw_end->send(fromFw(fw::makeStepDone(2000, fw::kNoWakeup)));
+  fw_end->send(fromFw(fw::makeStepDoneWaitingForInput(2000)));
   LockstepBench bench(*bench_end, cat);
   const StepOutcome o = bench.step(2_ms, {});
   EXPECT_EQ(o.status, StepOutcome::Status::Done);
@@ -132,8 +134,64 @@ TEST(Lockstep, FirmwareSideFramesAgreeWithTheBenchCodec) {
     ASSERT_EQ(cat.decode(fromFw(fw::makeStepDone(t, 70000000)), g, v), DecodeStatus::Ok);
     EXPECT_EQ(g, Group::StepDone);
     EXPECT_EQ(v[0], static_cast<double>(t));
-    EXPECT_EQ(v[1], static_cast<double>(fw::kNoWakeup));  // saturated
+    EXPECT_EQ(v[1], static_cast<double>(fw::kNoWakeup - 1));  // as late as it can ask, not "never"
+    ASSERT_EQ(cat.decode(fromFw(fw::makeStepDoneWaitingForInput(t)), g, v), DecodeStatus::Ok);
+    EXPECT_EQ(v[1], static_cast<double>(fw::kNoWakeup));
   }
+}
+
+TEST(Lockstep, InProcessFirmwareRunsInTheBenchsThreadBetweenBeginAndFinish) {
+  const Catalogue cat = Catalogue::robot();
+  InprocHub hub;
+  auto bench_end = hub.open("fw"), fw_end = hub.open("fw");
+  LockstepBench bench(*bench_end, cat);
+  for (SimTime t = 0_ms; t < 50_ms; t += 10_ms) {
+    ASSERT_EQ(bench.begin(t, {}), StepOutcome::Status::Done);
+    // The firmware's step, in this thread: read what is there, answer.
+    for (Received r = fw_end->receive(0us); r.status == IoStatus::Ok; r = fw_end->receive(0us)) {
+      std::uint64_t at = 0;
+      if (fw::parseSync(toFw(r.frame), at)) fw_end->send(fromFw(fw::makeStepDone(at, 10000)));
+    }
+    const StepOutcome o = bench.finish();
+    EXPECT_EQ(o.status, StepOutcome::Status::Done);
+    EXPECT_EQ(o.next_wakeup, t + 10_ms);
+  }
+  EXPECT_THROW(bench.begin(5_ms, {}), std::invalid_argument);  // time never runs backwards
+}
+
+TEST(Lockstep, RefusesACatalogueWithoutSyncAndStepDone) {
+  Dbc dbc = parseDbc("BO_ 1 WHEELS: 4 F\n SG_ L : 0|16@1- (1,0) [-1000|1000] \"rpm\" B\n"
+                     " SG_ R : 16|16@1- (1,0) [-1000|1000] \"rpm\" B\n");
+  const Catalogue cat(std::move(dbc), parseSignalMap("version: 1\nsignals:\n  wheel_cmd.left_rpm: WHEELS.L\n"
+                                                     "  wheel_cmd.right_rpm: WHEELS.R\n"));
+  auto [a, b] = UnixTransport::pair();
+  EXPECT_THROW(LockstepBench(*a, cat), ConfigError);
+}
+
+TEST(Lockstep, TimeWrapsAtTheWidthOfTheBoundField) {
+  // A firmware whose SYNC carries a 32-bit microsecond time: it wraps after 71.6 minutes.
+  Dbc dbc = parseDbc(
+      "BO_ 1 WHEELS: 4 F\n SG_ L : 0|16@1- (1,0) [-1000|1000] \"rpm\" B\n SG_ R : 16|16@1- (1,0) [-1000|1000] \"rpm\" B\n"
+      "BO_ 2 TICK: 4 B\n SG_ T : 0|32@1+ (1,0) [0|4294967295] \"us\" F\n"
+      "BO_ 3 TOCK: 8 F\n SG_ T : 0|32@1+ (1,0) [0|4294967295] \"us\" B\n SG_ W : 32|24@1+ (1,0) [0|16777215] \"us\" B\n");
+  const Catalogue cat(std::move(dbc), parseSignalMap("version: 1\nsignals:\n  wheel_cmd.left_rpm: WHEELS.L\n"
+                                                     "  wheel_cmd.right_rpm: WHEELS.R\n  sync.time_us: TICK.T\n"
+                                                     "  step_done.time_us: TOCK.T\n  step_done.next_wakeup_us: TOCK.W\n"));
+  auto [bench_end, fw_end] = UnixTransport::pair();
+  LockstepBench bench(*bench_end, cat);
+  const SimTime t = SimTime::us((std::int64_t{1} << 32) + 1234);  // past the wrap
+  CanFrame done;
+  cat.encode(Group::StepDone, {1234.0, 500.0}, done);
+  fw_end->send(done);
+  const StepOutcome o = bench.step(t, {});
+  EXPECT_EQ(o.status, StepOutcome::Status::Done);
+  EXPECT_EQ(o.next_wakeup, t + 500_us);
+  const Received sync = fw_end->receive(1s);
+  ASSERT_EQ(sync.status, IoStatus::Ok);
+  Group g{};
+  GroupValues v{};
+  ASSERT_EQ(cat.decode(sync.frame, g, v), DecodeStatus::Ok);
+  EXPECT_EQ(v[0], 1234.0);
 }
 
 }  // namespace

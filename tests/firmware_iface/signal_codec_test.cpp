@@ -106,6 +106,86 @@ TEST(SignalCodec, HandlesCanFdPayloads) {
   EXPECT_EQ(c.raw(f, 1), 0xABC);
 }
 
+TEST(SignalCodec, CarriesSixtyFourBitUnsignedAndDoubleSignals) {
+  const Dbc dbc = one(" SG_ U : 0|64@1+ (1,0) [0|0] \"\" X\n", 8);
+  const SignalCodec c(dbc.messages[0]);
+  CanFrame f;
+  f.len = 8;
+  f.data.fill(0xFF);
+  EXPECT_EQ(c.physical(f, 0), 18446744073709551615.0);  // all ones is 2^64 - 1, not -1
+  const Dbc d = one(" SG_ D : 0|64@1- (1,0) [0|0] \"\" X\n", 8, "SIG_VALTYPE_ 291 D : 2;\n");
+  const SignalCodec cd(d.messages[0]);
+  cd.encode(std::vector<double>{-0.1}, f);
+  EXPECT_EQ(cd.physical(f, 0), -0.1);
+  EXPECT_EQ(f.data[7], 0xBF);  // the sign and exponent byte of -0.1, little-endian
+}
+
+TEST(SignalCodec, MultiplexorIsComparedByItsRawValue) {
+  const Dbc dbc = one(" SG_ Page M : 0|8@1+ (2,0) [0|510] \"\" X\n SG_ A m1 : 8|8@1+ (1,0) [0|255] \"\" X\n");
+  const SignalCodec c(dbc.messages[0]);
+  CanFrame f;
+  c.encode(std::vector<double>{2.0, 77.0}, f);  // physical 2 is raw 1: A is present
+  EXPECT_EQ(f.data[0], 1);
+  EXPECT_EQ(c.physical(f, 1), 77.0);
+}
+
+TEST(SignalCodec, RejectsSignalIndicesItDoesNotHave) {
+  const Dbc dbc = one(" SG_ A : 0|8@1+ (1,0) [0|255] \"\" X\n", 1);
+  const SignalCodec c(dbc.messages[0]);
+  EXPECT_THROW(c.raw(CanFrame{}, 3), std::out_of_range);
+}
+
+// An independent reference: walk the DBC bit numbering one bit at a time.
+std::uint64_t referenceRaw(const CanFrame& f, const Signal& s) {
+  std::uint64_t v = 0;
+  if (s.order == ByteOrder::Intel) {
+    for (int k = 0; k < s.length; ++k) {
+      const int b = s.start_bit + k;
+      v |= static_cast<std::uint64_t>((f.data[static_cast<std::size_t>(b / 8)] >> (b % 8)) & 1) << k;
+    }
+  } else {
+    int b = s.start_bit;  // MSB first, down through the byte, then to bit 7 of the next
+    for (int k = s.length - 1; k >= 0; --k) {
+      v |= static_cast<std::uint64_t>((f.data[static_cast<std::size_t>(b / 8)] >> (b % 8)) & 1) << k;
+      b = (b % 8 == 0) ? b + 15 : b - 1;
+    }
+  }
+  return v;
+}
+
+TEST(SignalCodec, AgreesWithABitByBitReferenceForRandomLayouts) {
+  Rng rng(21);
+  for (int trial = 0; trial < 3000; ++trial) {
+    const int dlc = trial % 2 ? 8 : 64;
+    const bool motorola = rng.bernoulli(0.5);
+    const int length = 1 + static_cast<int>(rng.below(64));
+    // A start bit that keeps the signal inside the payload.
+    int start;
+    if (motorola) {
+      const int seq = static_cast<int>(rng.below(static_cast<std::uint64_t>(8 * dlc - length + 1)));  // MSB position
+      start = (seq / 8) * 8 + 7 - seq % 8;
+    } else {
+      start = static_cast<int>(rng.below(static_cast<std::uint64_t>(8 * dlc - length + 1)));
+    }
+    const Dbc dbc = one(" SG_ S : " + std::to_string(start) + "|" + std::to_string(length) + (motorola ? "@0+" : "@1+") +
+                            " (1,0) [0|0] \"\" X\n", dlc);
+    const SignalCodec c(dbc.messages[0]);
+    CanFrame f;
+    f.len = static_cast<std::uint8_t>(dlc);
+    f.fd = dlc > 8;
+    for (std::size_t i = 0; i < static_cast<std::size_t>(dlc); ++i) f.data[i] = static_cast<std::uint8_t>(rng.below(256));
+    ASSERT_EQ(static_cast<std::uint64_t>(c.raw(f, 0)), referenceRaw(f, dbc.messages[0].signals[0]))
+        << (motorola ? "Motorola" : "Intel") << " start " << start << " length " << length << " dlc " << dlc;
+    // And encoding that value into a zeroed frame sets exactly those bits.
+    CanFrame g;
+    const double value = static_cast<double>(referenceRaw(f, dbc.messages[0].signals[0]));
+    if (length <= 52) {  // exactly representable in a double
+      c.encode(std::vector<double>{value}, g);
+      ASSERT_EQ(referenceRaw(g, dbc.messages[0].signals[0]), static_cast<std::uint64_t>(value));
+    }
+  }
+}
+
 TEST(SignalCodec, RoundTripsEveryRobotMessageWithinHalfAStep) {
   const Dbc dbc = parseDbc(robotDbcText());
   Rng rng(11);

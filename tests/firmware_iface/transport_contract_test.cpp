@@ -4,6 +4,8 @@
 
 #include <chrono>
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <functional>
 #include <memory>
 #include <string>
@@ -31,6 +33,7 @@ using namespace std::chrono_literals;
 struct LinkPair {
   std::unique_ptr<Transport> a, b;
   std::function<void()> inject_garbage;  // writes junk towards b; empty when the link cannot carry junk
+  std::uint64_t garbage_items = 0;       // how many protocol errors that junk is
   bool peer_can_leave = true;            // false for a bus: nobody "hangs up" a CAN bus
   std::shared_ptr<void> keep;            // whatever must outlive the ends (the hub, a listener)
 };
@@ -56,6 +59,7 @@ LinkPair makeUnix() {
     const char junk[5] = {1, 2, 3, 4, 5};
     ::send(raw, junk, sizeof junk, MSG_NOSIGNAL);
   };
+  p.garbage_items = 1;  // one datagram of the wrong size
   p.keep = listener;
   return p;
 }
@@ -79,6 +83,7 @@ LinkPair makeSlcan() {
     const char junk[] = "t12Z\rxyz\x01\x02\rT123\r";
     if (fd >= 0) (void)!::write(fd, junk, sizeof junk - 1), ::close(fd);
   };
+  p.garbage_items = 3;  // a frame with a bad id, an unprintable line, a frame without its length
   return p;
 }
 
@@ -194,7 +199,60 @@ TEST_P(TransportContract, CountsGarbageAndKeepsWorking) {
   const Received r = link_.b->receive(1s);
   ASSERT_EQ(r.status, IoStatus::Ok);
   EXPECT_EQ(r.frame, frameNo(8));
-  EXPECT_GE(link_.b->stats().protocol_errors, 1u);
+  EXPECT_EQ(link_.b->stats().protocol_errors, link_.garbage_items);
+}
+
+TEST_P(TransportContract, RefusesFramesNoCanBusCarries) {
+  CanFrame too_long;
+  too_long.len = 9;
+  CanFrame bad_fd;
+  bad_fd.fd = true;
+  bad_fd.len = 10;
+  CanFrame fd_remote;
+  fd_remote.fd = fd_remote.rtr = true;
+  CanFrame wide_id;
+  wide_id.id = 0x800;
+  for (const CanFrame& f : {too_long, bad_fd, fd_remote, wide_id}) EXPECT_EQ(link_.a->send(f), IoStatus::Error);
+  EXPECT_EQ(link_.a->sendAll(std::vector<CanFrame>{frameNo(1), too_long}), IoStatus::Error);
+  EXPECT_EQ(link_.a->stats().send_failures, 5u);
+  EXPECT_EQ(link_.b->receive(50ms).status, IoStatus::Timeout);  // nothing of them arrived
+}
+
+TEST(UnixTransport, SendAllReportsAPeerThatStoppedReading) {
+  auto [a, b] = UnixTransport::pair();  // b never reads
+  std::vector<CanFrame> many(20000, frameNo(3));
+  EXPECT_EQ(a->sendAll(many), IoStatus::Timeout);
+  EXPECT_LT(a->stats().sent, many.size());
+  EXPECT_EQ(a->stats().send_failures, 1u);
+}
+
+TEST(UnixTransport, ListenerNeverDeletesWhatIsNotAStaleSocket) {
+  const std::string path = "/tmp/hil_not_a_socket_" + std::to_string(::getpid());
+  { std::ofstream(path) << "precious"; }
+  EXPECT_THROW(UnixListener{path}, TransportError);
+  EXPECT_TRUE(std::filesystem::exists(path));
+  std::filesystem::remove(path);
+  { UnixListener first(path); }  // leaves nothing behind
+  EXPECT_FALSE(std::filesystem::exists(path));
+  UnixListener live(path);
+  EXPECT_THROW(UnixListener{path}, TransportError);  // in use
+}
+
+TEST(UnixTransport, ConnectGivesUpWhenTheBenchNeverAccepts) {
+  const std::string path = "/tmp/hil_backlog_" + std::to_string(::getpid());
+  UnixListener listener(path);
+  std::vector<std::unique_ptr<UnixTransport>> queued;
+  const auto t0 = std::chrono::steady_clock::now();
+  int refused = 0;
+  for (int i = 0; i < 6; ++i) {
+    try {
+      queued.push_back(UnixTransport::connect(path, 100ms));
+    } catch (const TransportError&) {
+      ++refused;  // the backlog is full
+    }
+  }
+  EXPECT_GT(refused, 0);
+  EXPECT_LT(std::chrono::steady_clock::now() - t0, 10s);
 }
 
 INSTANTIATE_TEST_SUITE_P(Backends, TransportContract, ::testing::Values("inproc", "unix", "slcan", "socketcan"),
