@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "common/error.hpp"
+#include "firmware_iface/posix_io.hpp"
 
 namespace hil::fwif {
 
@@ -33,7 +34,7 @@ StepOutcome LockstepBench::step(SimTime t, std::span<const CanFrame> inputs) {
 }
 
 StepOutcome::Status LockstepBench::begin(SimTime t, std::span<const CanFrame> inputs) {
-  if (t < reached_ || t < pending_)
+  if (t < pending_)  // reached_ is always an earlier pending_
     throw std::invalid_argument("LockstepBench: stop at " + t.str() + " is before the last one");
   batch_.assign(inputs.begin(), inputs.end());
   CanFrame sync;
@@ -53,7 +54,7 @@ StepOutcome LockstepBench::finish() {
   const SimTime t = pending_;
   const auto deadline = std::chrono::steady_clock::now() + options_.step_timeout;
   for (;;) {
-    const auto left = std::chrono::duration_cast<std::chrono::microseconds>(deadline - std::chrono::steady_clock::now());
+    const auto left = posix::timeLeft(deadline);
     if (left.count() <= 0) {
       out.status = StepOutcome::Status::Timeout;
       return out;

@@ -58,7 +58,7 @@ IoStatus SlcanTransport::writeAll(const std::string& bytes) {
       stats_.last_errno = errno;
       return errno == EIO ? IoStatus::Closed : IoStatus::Error;
     }
-    const auto left = std::chrono::duration_cast<std::chrono::microseconds>(deadline - std::chrono::steady_clock::now());
+    const auto left = posix::timeLeft(deadline);
     if (left.count() <= 0 || posix::waitFor(fd_, true, left) == posix::Wait::Timeout) return IoStatus::Timeout;
   }
   return IoStatus::Ok;
@@ -134,7 +134,7 @@ Received SlcanTransport::receive(std::chrono::microseconds timeout) {
       return r;
     }
     if (fd_ < 0) return {IoStatus::Closed, {}, 0};
-    const auto left = std::chrono::duration_cast<std::chrono::microseconds>(deadline - std::chrono::steady_clock::now());
+    const auto left = posix::timeLeft(deadline);
     const posix::Wait w = posix::waitFor(fd_, false, left);
     if (w == posix::Wait::Timeout) return {};
     char buf[4096];

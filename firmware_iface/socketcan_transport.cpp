@@ -113,7 +113,7 @@ IoStatus SocketCanTransport::send(const CanFrame& frame) {
     if (r < 0 && errno == EINTR) continue;
     // ENOBUFS: the interface's transmit queue is full; wait for room until the deadline.
     if (r < 0 && (errno == ENOBUFS || errno == EAGAIN)) {
-      const auto left = std::chrono::duration_cast<std::chrono::microseconds>(deadline - std::chrono::steady_clock::now());
+      const auto left = posix::timeLeft(deadline);
       if (left.count() > 0 && posix::waitFor(fd_, true, left) == posix::Wait::Ready) continue;
     }
     ++stats_.send_failures;
@@ -128,7 +128,7 @@ IoStatus SocketCanTransport::send(const CanFrame& frame) {
 Received SocketCanTransport::receive(std::chrono::microseconds timeout) {
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   for (;;) {
-    const auto left = std::chrono::duration_cast<std::chrono::microseconds>(deadline - std::chrono::steady_clock::now());
+    const auto left = posix::timeLeft(deadline);
     const posix::Wait w = posix::waitFor(fd_, false, left);
     if (w == posix::Wait::Timeout) return {};
     if (w != posix::Wait::Ready) return {IoStatus::Error, {}, 0};
