@@ -38,6 +38,11 @@ void NnPid::gains(float error) {
   }
 }
 
+void NnPid::retarget() {
+  integral_ = prev_error_ = 0.0f;
+  first_ = true;
+}
+
 float NnPid::update(float error) {
   gains(error);
   const float t = def_.dt;

@@ -39,6 +39,9 @@ class NnPid {
   // One control period: the target angular velocity for bearing error `error` (rad).
   float update(float error);
   void reset();
+  // Forgets the integral and the last error (a new target) but keeps the output, so the
+  // angular-acceleration limit still holds across the change.
+  void retarget();
   float kp() const { return gains_[0]; }
   float ki() const { return gains_[1]; }
   float kd() const { return gains_[2]; }

@@ -175,50 +175,75 @@ void invert(std::uint8_t* g, int lo, int hi) {
 
 }  // namespace
 
-Route planGa(const Point* balls, int n, int capacity, const GaParams& p, Rng& rng, GaScratch& s) {
-  const int pop = p.population < kMaxPopulation ? p.population : kMaxPopulation;
-  int cur = 0;
-  for (int k = 0; k < pop; ++k) {
-    for (int i = 0; i < n; ++i) s.genes[cur][k][i] = static_cast<std::uint8_t>(i);
-    shuffle(s.genes[cur][k], n, rng);
-    s.fitness[k] = fitnessOf(balls, s.genes[cur][k], n, capacity);
+void GaRun::begin(const Point* balls, int n, int capacity, const GaParams& p, Rng& rng) {
+  n_ = n;
+  capacity_ = capacity;
+  params_ = p;
+  rng_ = &rng;
+  pop_ = p.population < kMaxPopulation ? p.population : kMaxPopulation;
+  gen_ = 0;
+  cur_ = 0;
+  std::memcpy(s_.balls, balls, static_cast<std::size_t>(n) * sizeof(Point));
+  for (int k = 0; k < pop_; ++k) {
+    for (int i = 0; i < n; ++i) s_.genes[cur_][k][i] = static_cast<std::uint8_t>(i);
+    shuffle(s_.genes[cur_][k], n, rng);
+    s_.fitness[k] = fitnessOf(s_.balls, s_.genes[cur_][k], n, capacity);
   }
-  for (int gen = 0; gen < p.generations; ++gen) {
-    // Elitism: the best `elitism` individuals go on unchanged.
-    bool kept[kMaxPopulation] = {};
-    int next = 0;
-    for (; next < p.elitism && next < pop; ++next) {
-      int best = -1;
-      for (int k = 0; k < pop; ++k)
-        if (!kept[k] && (best < 0 || s.fitness[k] < s.fitness[best])) best = k;
-      kept[best] = true;
-      std::memcpy(s.genes[1 - cur][next], s.genes[cur][best], static_cast<std::size_t>(n));
-    }
-    for (; next < pop; ++next) {
-      const std::uint8_t* a = s.genes[cur][tournament(s, pop, p.tournament, rng)];
-      const std::uint8_t* b = s.genes[cur][tournament(s, pop, p.tournament, rng)];
-      std::uint8_t* child = s.genes[1 - cur][next];
-      int lo = static_cast<int>(rng.below(static_cast<std::uint32_t>(n)));
-      int hi = static_cast<int>(rng.below(static_cast<std::uint32_t>(n)));
-      if (lo > hi) std::swap(lo, hi);
-      if (rng.uniform() < p.crossover_rate) pmx(a, b, n, lo, hi, child);
-      else std::memcpy(child, a, static_cast<std::size_t>(n));
-      if (rng.uniform() < p.mutation_rate) {
-        int i = static_cast<int>(rng.below(static_cast<std::uint32_t>(n)));
-        int j = static_cast<int>(rng.below(static_cast<std::uint32_t>(n)));
-        if (i > j) std::swap(i, j);
-        invert(child, i, j);
-      }
-    }
-    cur = 1 - cur;
-    for (int k = 0; k < pop; ++k) s.fitness[k] = fitnessOf(balls, s.genes[cur][k], n, capacity);
+}
+
+void GaRun::generation() {
+  const GaParams& p = params_;
+  Rng& rng = *rng_;
+  const int n = n_;
+  // Elitism: the best `elitism` individuals go on unchanged.
+  bool kept[kMaxPopulation] = {};
+  int next = 0;
+  for (; next < p.elitism && next < pop_; ++next) {
+    int best = -1;
+    for (int k = 0; k < pop_; ++k)
+      if (!kept[k] && (best < 0 || s_.fitness[k] < s_.fitness[best])) best = k;
+    kept[best] = true;
+    std::memcpy(s_.genes[1 - cur_][next], s_.genes[cur_][best], static_cast<std::size_t>(n));
   }
+  for (; next < pop_; ++next) {
+    const std::uint8_t* a = s_.genes[cur_][tournament(s_, pop_, p.tournament, rng)];
+    const std::uint8_t* b = s_.genes[cur_][tournament(s_, pop_, p.tournament, rng)];
+    std::uint8_t* child = s_.genes[1 - cur_][next];
+    int lo = static_cast<int>(rng.below(static_cast<std::uint32_t>(n)));
+    int hi = static_cast<int>(rng.below(static_cast<std::uint32_t>(n)));
+    if (lo > hi) std::swap(lo, hi);
+    if (rng.uniform() < p.crossover_rate) pmx(a, b, n, lo, hi, child);
+    else std::memcpy(child, a, static_cast<std::size_t>(n));
+    if (rng.uniform() < p.mutation_rate) {
+      int i = static_cast<int>(rng.below(static_cast<std::uint32_t>(n)));
+      int j = static_cast<int>(rng.below(static_cast<std::uint32_t>(n)));
+      if (i > j) std::swap(i, j);
+      invert(child, i, j);
+    }
+  }
+  cur_ = 1 - cur_;
+  for (int k = 0; k < pop_; ++k) s_.fitness[k] = fitnessOf(s_.balls, s_.genes[cur_][k], n, capacity_);
+}
+
+bool GaRun::advance(int generations) {
+  for (int k = 0; k < generations && gen_ < params_.generations; ++k, ++gen_) generation();
+  return done();
+}
+
+Route GaRun::best() const {
   int best = 0;
-  for (int k = 1; k < pop; ++k)
-    if (s.fitness[k] < s.fitness[best]) best = k;
+  for (int k = 1; k < pop_; ++k)
+    if (s_.fitness[k] < s_.fitness[best]) best = k;
   Route r;
-  splitIntoTrips(balls, s.genes[cur][best], n, capacity, r);
+  splitIntoTrips(s_.balls, s_.genes[cur_][best], n_, capacity_, r);
   return r;
+}
+
+Route planGa(const Point* balls, int n, int capacity, const GaParams& p, Rng& rng, GaScratch& s) {
+  GaRun run(s);
+  run.begin(balls, n, capacity, p, rng);
+  run.advance(p.generations);
+  return run.best();
 }
 
 }  // namespace fw

@@ -47,10 +47,31 @@ struct GaParams {
 };
 inline constexpr int kMaxPopulation = 128;
 struct GaScratch {
+  Point balls[kMaxBalls];                            // the field being planned (a copy)
   std::uint8_t genes[2][kMaxPopulation][kMaxBalls];  // current and next generation
   float fitness[kMaxPopulation];
 };
 Route planGa(const Point* balls, int n, int capacity, const GaParams& params, Rng& rng, GaScratch& scratch);
+
+// The same GA, resumable: a firmware runs a few generations per control cycle instead of
+// stalling its loop. begin() copies the field; `rng` must outlive the run.
+class GaRun {
+ public:
+  explicit GaRun(GaScratch& scratch) : s_(scratch) {}
+  void begin(const Point* balls, int n, int capacity, const GaParams& params, Rng& rng);
+  // Runs up to `generations` more generations; true once all are done.
+  bool advance(int generations);
+  bool done() const { return gen_ >= params_.generations; }
+  Route best() const;  // the best route of the current generation
+
+ private:
+  void generation();
+
+  GaScratch& s_;
+  GaParams params_;
+  Rng* rng_ = nullptr;
+  int n_ = 0, capacity_ = 1, pop_ = 0, gen_ = 0, cur_ = 0;
+};
 
 // The optimal cut of `order` into trips of at most `capacity` (dynamic programming over the
 // cut points); fills route with it.

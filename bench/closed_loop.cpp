@@ -1,0 +1,63 @@
+#include "bench/closed_loop.hpp"
+
+#include <chrono>
+
+#include "bench/sensor_frames.hpp"
+#include "firmware/targets/link/linked_firmware.hpp"
+
+namespace hil::bench {
+namespace {
+
+std::int64_t wallNs() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch()).count();
+}
+
+}  // namespace
+
+ClosedLoop::ClosedLoop(const ClosedLoopDef& def, const fwif::Catalogue& catalogue, fwif::Transport& link,
+                       fwlink::LinkedFirmware* in_process, fwif::FrameLog* log)
+    : catalogue_(catalogue),
+      plant_(def.plant, def.seed),
+      sensors_(def.sensors, def.plant, def.seed),
+      lockstep_(link, catalogue, def.lockstep),
+      in_process_(in_process),
+      log_(log),
+      step_(def.step) {}
+
+LoopEnd ClosedLoop::runUntil(SimTime end) {
+  while (plant_.now() < end) {
+    const SimTime t = plant_.now();
+    if (t >= wakeup_ || !inputs_.empty()) {
+      if (const LoopEnd e = exchange(t); e != LoopEnd::Reached) return e;
+    }
+    plant_.step(t, step_);
+    events_.insert(events_.end(), plant_.events().begin(), plant_.events().end());
+    for (const sensors::SensorSample& s : sensors_.update(plant_.truth())) appendFrames(s, catalogue_, inputs_);
+  }
+  return LoopEnd::Reached;
+}
+
+LoopEnd ClosedLoop::exchange(SimTime t) {
+  if (log_ != nullptr)
+    for (const fwif::CanFrame& f : inputs_) log_->write(t, wallNs(), fwif::Direction::ToFirmware, f);
+  fwif::StepOutcome out;
+  out.status = lockstep_.begin(t, inputs_);
+  if (out.status == fwif::StepOutcome::Status::Done) {
+    if (in_process_ != nullptr) in_process_->pollLockstep();
+    out = lockstep_.finish();
+  }
+  inputs_.clear();
+  switch (out.status) {
+    case fwif::StepOutcome::Status::Done: break;
+    case fwif::StepOutcome::Status::Timeout: return LoopEnd::FirmwareHang;
+    case fwif::StepOutcome::Status::Closed: return LoopEnd::FirmwareGone;
+    case fwif::StepOutcome::Status::Error: return LoopEnd::LinkError;
+  }
+  if (log_ != nullptr)
+    for (const fwif::CanFrame& f : out.from_firmware) log_->write(t, wallNs(), fwif::Direction::FromFirmware, f);
+  applyFirmwareFrames(out.from_firmware, catalogue_, t, plant_, view_);
+  wakeup_ = out.next_wakeup;
+  return LoopEnd::Reached;
+}
+
+}  // namespace hil::bench

@@ -1,0 +1,74 @@
+#pragma once
+// The closed loop: plant, sensors and a firmware on a link, in lockstep. Each 1 ms plant step
+// is followed by the sensors; the bench stops when a sample is published or the firmware asked
+// to wake, sends the frames due and SYNC(t), takes the firmware's frames up to STEP_DONE(t) and
+// applies its commands at t. Everything crosses the catalogue's codec, in-process too. A
+// firmware that stops answering or goes away ends the run with that reason and the last time
+// it reached; the bench itself never waits longer than the lockstep timeout.
+
+#include <cstdint>
+#include <vector>
+
+#include "bench/actuation.hpp"
+#include "common/sim_time.hpp"
+#include "firmware_iface/catalogue.hpp"
+#include "firmware_iface/frame_log.hpp"
+#include "firmware_iface/lockstep.hpp"
+#include "firmware_iface/transport.hpp"
+#include "plant/plant.hpp"
+#include "plant/sensors/sensor_suite.hpp"
+
+namespace hil::fwlink {
+class LinkedFirmware;
+}
+
+namespace hil::bench {
+
+struct ClosedLoopDef {
+  plant::PlantDef plant;
+  sensors::SensorSuiteDef sensors;
+  std::uint64_t seed = 1;
+  SimTime step = plant::kDefaultStep;
+  fwif::LockstepOptions lockstep;
+};
+
+enum class LoopEnd : std::uint8_t {
+  Reached,       // simulated the time asked for
+  FirmwareHang,  // no STEP_DONE within the lockstep timeout
+  FirmwareGone,  // the link closed: the firmware exited or crashed
+  LinkError,
+};
+
+class ClosedLoop {
+ public:
+  // `in_process`: a firmware on the other end of `link` in this thread (polled at each stop);
+  // nullptr for a firmware in another process or on a board. `log` (optional) gets every frame.
+  ClosedLoop(const ClosedLoopDef& def, const fwif::Catalogue& catalogue, fwif::Transport& link,
+             fwlink::LinkedFirmware* in_process = nullptr, fwif::FrameLog* log = nullptr);
+
+  // Runs until simulated time `end` (or a firmware failure); may be called again to go on.
+  LoopEnd runUntil(SimTime end);
+
+  const plant::Plant& plant() const { return plant_; }
+  const FirmwareView& firmware() const { return view_; }
+  const std::vector<plant::PlantEvent>& events() const { return events_; }  // every plant event so far
+  SimTime lastReached() const { return lockstep_.lastReached(); }
+  std::uint64_t stops() const { return lockstep_.exchanges(); }
+
+ private:
+  LoopEnd exchange(SimTime t);
+
+  const fwif::Catalogue& catalogue_;
+  plant::Plant plant_;
+  sensors::SensorSuite sensors_;
+  fwif::LockstepBench lockstep_;
+  fwlink::LinkedFirmware* in_process_;
+  fwif::FrameLog* log_;
+  SimTime step_;
+  SimTime wakeup_ = SimTime::us(0);  // the firmware's next wake-up (first stop at t = 0)
+  std::vector<fwif::CanFrame> inputs_;
+  std::vector<plant::PlantEvent> events_;
+  FirmwareView view_;
+};
+
+}  // namespace hil::bench

@@ -1,0 +1,43 @@
+#pragma once
+// From "go to that point" to wheel speeds: the bearing of the target in the robot frame
+// (eqs. 6–7), the nonlinear PID of eq. 8 turning it into a target angular velocity, a forward
+// speed that slows near the target and when it lies far off the nose, and the differential
+// drive's wheel speeds from (v, ω), scaled together when one would exceed the motors' limit so
+// the path's curvature is kept.
+
+#include "firmware/core/config.hpp"
+#include "firmware/core/geometry.hpp"
+#include "firmware/core/nn_pid.hpp"
+
+namespace fw {
+
+struct Motion {
+  float v = 0.0f;      // m/s forward
+  float omega = 0.0f;  // rad/s, counter-clockwise (the plant's and the IMU's sense)
+};
+
+struct WheelRpm {
+  float left = 0.0f, right = 0.0f;
+};
+
+WheelRpm wheelRpm(Motion m, const DriveConfig& drive);
+
+class Guidance {
+ public:
+  Guidance(const MissionConfig& mission, const NnPidDef& pid, const NnPidWeights& weights)
+      : m_(mission), pid_(pid, weights) {}
+
+  // Towards `target` from the pose (pos, yaw) at up to `speed` m/s.
+  Motion toward(Point target, Point pos, float yaw, float speed);
+  // A new target: the PID's memory (integral, last error) starts again; its output is kept so
+  // the rate limit still holds.
+  void retarget() { pid_.retarget(); }
+  float lastBearing() const { return bearing_; }  // rad, clockwise-positive
+
+ private:
+  MissionConfig m_;
+  NnPid pid_;
+  float bearing_ = 0.0f;
+};
+
+}  // namespace fw

@@ -1,0 +1,212 @@
+#include "firmware/core/mission.hpp"
+
+#include <cmath>
+
+#include "firmware/core/angles.hpp"
+
+namespace fw {
+namespace {
+
+constexpr std::uint64_t kVisibleUs = 150000;  // a sighting this recent steers directly
+constexpr int kGenerationsPerCycle = 25;      // 500 generations in 100 ms of cycles
+
+MissionOutputs stopped() { return {}; }
+
+MissionOutputs collecting(Motion m) {
+  MissionOutputs o;
+  o.motion = m;
+  o.brush = o.turntable = true;
+  return o;
+}
+
+}  // namespace
+
+Mission::Mission(const RobotConfig& config, BallMap& map, TrackMonitor& track, GaScratch& scratch)
+    : c_(config),
+      map_(map),
+      track_(track),
+      ga_(scratch),
+      rng_(config.mission.plan_seed),
+      guidance_(config.mission, config.pid, trainedNnPidWeights()) {}
+
+int Mission::ballsStored() const {
+  const int in_track = track_.ballsInTrack();
+  return collected_in_trip_ > in_track ? collected_in_trip_ : in_track;
+}
+
+int Mission::capacityLeft() const {
+  const int left = c_.storage.trip_capacity - ballsStored();
+  return left > 1 ? left : 1;
+}
+
+void Mission::enter(msg::State s, std::uint64_t now_us) {
+  state_ = s;
+  entered_us_ = now_us;
+  guidance_.retarget();
+  if (s == msg::State::Scan) scan_turned_ = 0.0f;
+  if (s == msg::State::Return) passing_ = false;
+}
+
+MissionOutputs Mission::update(const MissionInputs& in) {
+  if (in.command == msg::Command::Stop && state_ != msg::State::Idle && state_ != msg::State::Boot) {
+    enter(msg::State::Idle, in.now_us);
+  } else if (in.command == msg::Command::Start && state_ == msg::State::Idle) {
+    enter(resume_, in.now_us);
+  }
+  flags_ = static_cast<std::uint8_t>(flags_ & ~(kFlagTrackFull | kFlagTargetVisible));
+  if (track_.full(in.now_us)) flags_ |= kFlagTrackFull;
+  switch (state_) {
+    case msg::State::Boot:
+      if (in.pose_ready) enter(msg::State::Scan, in.now_us);
+      scan_last_yaw_ = in.yaw;
+      return stopped();
+    case msg::State::Scan: return scan(in);
+    case msg::State::Plan: return plan(in);
+    case msg::State::Collect: return collect(in);
+    case msg::State::Return: return goHome(in);
+    case msg::State::Serve: return serve(in);
+    case msg::State::Idle:
+    case msg::State::Standby:
+    case msg::State::Fault: return stopped();
+  }
+  return stopped();
+}
+
+MissionOutputs Mission::scan(const MissionInputs& in) {
+  scan_turned_ += std::fabs(wrapPi(in.yaw - scan_last_yaw_));
+  scan_last_yaw_ = in.yaw;
+  if (scan_turned_ >= 2.0f * kPi) {
+    afterScan(in.now_us);
+    return stopped();
+  }
+  return collecting({0.0f, c_.mission.scan_rate});
+}
+
+void Mission::afterScan(std::uint64_t now_us) {
+  if (map_.confirmedCount() > 0) {
+    startPlan();
+    enter(msg::State::Plan, now_us);
+  } else if (explore_next_ < c_.mission.explore_points) {
+    exploring_ = true;
+    flags_ |= kFlagExploring;
+    enter(msg::State::Collect, now_us);  // driving to a scan point, brush on
+    trip_n_ = trip_pos_ = 0;
+  } else {
+    enter(msg::State::Standby, now_us);
+  }
+}
+
+void Mission::startPlan() {
+  plan_n_ = map_.confirmed(plan_points_, plan_ids_, kMaxBalls);
+  ga_.begin(plan_points_, plan_n_, capacityLeft(), c_.mission.ga, rng_);
+}
+
+MissionOutputs Mission::plan(const MissionInputs& in) {
+  if (!ga_.advance(kGenerationsPerCycle)) return stopped();
+  const Route r = ga_.best();
+  trip_n_ = r.trip_start[1] - r.trip_start[0];
+  for (int k = 0; k < trip_n_; ++k) trip_ids_[k] = plan_ids_[r.order[r.trip_start[0] + k]];
+  trip_length_ = tripLength(plan_points_, r.order + r.trip_start[0], trip_n_);
+  trip_pos_ = 0;
+  target_since_us_ = 0;  // a new trip: its first target starts its own clock
+  exploring_ = false;
+  flags_ = static_cast<std::uint8_t>(flags_ & ~kFlagExploring);
+  enter(msg::State::Collect, in.now_us);
+  nextTarget(in.now_us);
+  return stopped();
+}
+
+bool Mission::nextTarget(std::uint64_t now_us) {
+  const std::uint32_t before = targetId();
+  while (trip_pos_ < trip_n_ && map_.find(trip_ids_[trip_pos_]) == nullptr) ++trip_pos_;
+  if (trip_pos_ >= trip_n_) return false;
+  if (targetId() != before || target_since_us_ == 0) {
+    guidance_.retarget();
+    target_since_us_ = now_us;
+    target_budget_s_ = 0.0f;
+  }
+  return true;
+}
+
+MissionOutputs Mission::collect(const MissionInputs& in) {
+  const float c = std::cos(in.yaw), s = std::sin(in.yaw);
+  const MissionConfig& m = c_.mission;
+  collected_in_trip_ += map_.collect([&](Point p) {
+    const float dx = p.x - in.pos.x, dy = p.y - in.pos.y;
+    const float fwd = c * dx + s * dy, left = -s * dx + c * dy;
+    return fwd >= m.capture_x_min && fwd <= m.capture_x_max && std::fabs(left) <= m.capture_half_width;
+  });
+  if (exploring_) return explore(in);
+  if (track_.full(in.now_us) || ballsStored() >= c_.storage.trip_capacity || !nextTarget(in.now_us)) {
+    enter(msg::State::Return, in.now_us);
+    return collecting({});
+  }
+  const MappedBall& ball = *map_.find(targetId());
+  const bool visible = in.now_us - ball.last_seen_us < kVisibleUs;
+  if (visible) flags_ |= kFlagTargetVisible;
+  const Point target = visible ? ball.last : ball.p;
+  if (target_budget_s_ == 0.0f) target_budget_s_ = 3.0f * distance(in.pos, target) / m.cruise_speed + 8.0f;
+  if (static_cast<float>(in.now_us - target_since_us_) * 1e-6f > target_budget_s_) {
+    flags_ |= kFlagTargetSkipped;  // not reached in time: leave it for a later trip
+    ++trip_pos_;
+    target_since_us_ = 0;
+    return collecting({});
+  }
+  return collecting(guidance_.toward(target, in.pos, in.yaw, m.cruise_speed));
+}
+
+MissionOutputs Mission::explore(const MissionInputs& in) {
+  const MissionConfig& m = c_.mission;
+  if (map_.confirmedCount() > 0) {  // seen on the way
+    startPlan();
+    enter(msg::State::Plan, in.now_us);
+    return stopped();
+  }
+  const float a = 2.0f * kPi * static_cast<float>(explore_next_) / static_cast<float>(m.explore_points);
+  const Point target{m.explore_radius * std::cos(a), m.explore_radius * std::sin(a)};
+  const bool timed_out = in.now_us - entered_us_ > static_cast<std::uint64_t>(3.0f * 2.0f * m.explore_radius / m.cruise_speed * 1e6f);
+  if (distance(in.pos, target) < 0.3f || timed_out) {
+    ++explore_next_;
+    exploring_ = false;
+    flags_ = static_cast<std::uint8_t>(flags_ & ~kFlagExploring);
+    enter(msg::State::Scan, in.now_us);
+    return collecting({});
+  }
+  return collecting(guidance_.toward(target, in.pos, in.yaw, m.cruise_speed));
+}
+
+MissionOutputs Mission::goHome(const MissionInputs& in) {
+  const MissionConfig& m = c_.mission;
+  const float d = std::hypot(in.pos.x, in.pos.y);
+  const bool timed_out = in.now_us - entered_us_ > 60000000ULL;
+  if (!passing_ && d < 2.0f * m.arrive_tolerance) passing_ = true;
+  if (passing_ && (d >= m.serve_offset || timed_out)) {
+    enter(msg::State::Serve, in.now_us);
+    return stopped();
+  }
+  if (passing_) return collecting({m.approach_speed, 0.0f});
+  return collecting(guidance_.toward(Point{}, in.pos, in.yaw, m.cruise_speed));
+}
+
+MissionOutputs Mission::serve(const MissionInputs& in) {
+  const MissionConfig& m = c_.mission;
+  const std::uint64_t t = in.now_us - entered_us_;
+  MissionOutputs o;
+  o.serve_wheel = o.turntable = true;
+  o.feed = t >= m.spinup_us;
+  const bool emptied = o.feed && t >= m.spinup_us + 500000 && track_.empty(in.now_us);
+  const bool timed_out = t >= m.serve_timeout_us;
+  if (!emptied && !timed_out) return o;
+  if (timed_out) flags_ |= kFlagServeTimedOut;
+  collected_in_trip_ = 0;
+  ++trip_;
+  if (map_.confirmedCount() > 0) {
+    startPlan();
+    enter(msg::State::Plan, in.now_us);
+  } else {
+    enter(msg::State::Scan, in.now_us);  // look again before exploring or standing by
+  }
+  return stopped();
+}
+
+}  // namespace fw

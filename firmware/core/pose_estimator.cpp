@@ -1,0 +1,85 @@
+#include "firmware/core/pose_estimator.hpp"
+
+#include <cmath>
+
+#include "firmware/core/angles.hpp"
+
+namespace fw {
+
+PoseEstimator::PoseEstimator(const NavigationConfig& nav, const DriveConfig& drive)
+    : nav_(nav),
+      drive_(drive),
+      frame_(nav.origin_lat_e7, nav.origin_lon_e7),
+      x_(nav.axis),
+      y_(nav.axis),
+      heading_({.mag_sigma = nav.mag_sigma, .gyro_sigma = nav.gyro_sigma, .bias_walk = nav.gyro_bias_walk}) {}
+
+void PoseEstimator::onEncoders(std::int32_t left, std::int32_t right, std::uint64_t now_us) {
+  if (have_encoders_ && now_us > last_encoder_us_) {
+    // Wrapping differences: the counters are free-running 32-bit hardware counters.
+    const auto dl = static_cast<std::int32_t>(static_cast<std::uint32_t>(left) - static_cast<std::uint32_t>(last_left_));
+    const auto dr = static_cast<std::int32_t>(static_cast<std::uint32_t>(right) - static_cast<std::uint32_t>(last_right_));
+    const float metres_per_count = 2.0f * kPi * drive_.wheel_radius / static_cast<float>(drive_.counts_per_rev);
+    const float dt = static_cast<float>(now_us - last_encoder_us_) * 1e-6f;
+    speed_ = 0.5f * static_cast<float>(dl + dr) * metres_per_count / dt;
+    new_speed_ = true;
+  }
+  have_encoders_ = true;
+  last_left_ = left;
+  last_right_ = right;
+  last_encoder_us_ = now_us;
+}
+
+void PoseEstimator::onFix(std::int32_t lat_e7, std::int32_t lon_e7) {
+  fix_ = frame_.toLocal(lat_e7, lon_e7);
+  new_fix_ = true;
+  if (!started_) {
+    cal_x_ += fix_.x;
+    cal_y_ += fix_.y;
+    ++cal_fixes_;
+  }
+}
+
+void PoseEstimator::onMagnetic(float heading) {
+  mag_yaw_ = yawFromMagnetic(heading, nav_.declination);
+  new_mag_ = true;
+  if (!started_) {
+    cal_cos_ += std::cos(mag_yaw_);
+    cal_sin_ += std::sin(mag_yaw_);
+    ++cal_mags_;
+  }
+}
+
+void PoseEstimator::start() {
+  const float n = static_cast<float>(cal_fixes_ > 0 ? cal_fixes_ : 1);
+  x_.reset(cal_x_ / n, 0.0f);
+  y_.reset(cal_y_ / n, 0.0f);
+  const float bias = cal_gyros_ > 0 ? cal_gyro_ / static_cast<float>(cal_gyros_) : 0.0f;
+  heading_.reset(std::atan2(cal_sin_, cal_cos_), bias);
+  started_ = true;
+  new_fix_ = new_mag_ = new_speed_ = false;
+}
+
+void PoseEstimator::cycle() {
+  if (!started_) {
+    cal_gyro_ += gyro_z_;  // standing still: the mean rate is the bias
+    ++cal_gyros_;
+    return;
+  }
+  heading_.predict(gyro_z_, nav_.axis.dt);
+  if (new_mag_) heading_.updateYaw(mag_yaw_);
+  const float c = std::cos(heading_.yaw()), s = std::sin(heading_.yaw());
+  x_.predict(c * accel_fwd_ - s * accel_left_);
+  y_.predict(s * accel_fwd_ + c * accel_left_);
+  if (new_fix_) {
+    x_.updatePosition(fix_.x);
+    y_.updatePosition(fix_.y);
+  }
+  if (new_speed_) {
+    x_.updateVelocity(c * speed_);
+    y_.updateVelocity(s * speed_);
+  }
+  new_fix_ = new_mag_ = new_speed_ = false;
+}
+
+}  // namespace fw

@@ -1,0 +1,33 @@
+#include "firmware/core/track_monitor.hpp"
+
+#include <cmath>
+
+namespace fw {
+
+void TrackMonitor::onStartRange(float range, bool valid, std::uint64_t now_us) {
+  if (!valid) return;
+  if (std::fabs(range - candidate_) > 0.5f * c_.ball_radius) {
+    candidate_ = range;
+    candidate_since_ = now_us;
+  } else if (now_us - candidate_since_ >= c_.full_debounce_us) {
+    settled_ = candidate_;
+  }
+  if (range >= c_.full_range) short_since_ = kNever;
+  else if (short_since_ == kNever) short_since_ = now_us;
+}
+
+void TrackMonitor::onEndRange(float range, bool valid, std::uint64_t now_us) {
+  if (!valid) return;
+  if (range <= c_.empty_range) clear_since_ = kNever;
+  else if (clear_since_ == kNever) clear_since_ = now_us;
+}
+
+int TrackMonitor::ballsInTrack() const {
+  if (settled_ < 0.0f) return 0;
+  const float diameter = 2.0f * c_.ball_radius;
+  const float length = static_cast<float>(c_.track_capacity) * diameter + c_.start_gap;
+  const float n = std::nearbyint((length - settled_) / diameter);
+  return n < 0.0f ? 0 : static_cast<int>(n);
+}
+
+}  // namespace fw

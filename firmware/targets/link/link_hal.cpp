@@ -1,0 +1,63 @@
+#include "firmware/targets/link/link_hal.hpp"
+
+#include <algorithm>
+
+namespace hil::fwlink {
+
+fw::Frame toFirmware(const fwif::CanFrame& f) {
+  fw::Frame g;
+  g.id = f.id;
+  g.extended = f.extended;
+  g.len = f.len;
+  std::copy_n(f.data.begin(), 8, g.data);
+  return g;
+}
+
+fwif::CanFrame fromFirmware(const fw::Frame& g) {
+  fwif::CanFrame f;
+  f.id = g.id;
+  f.extended = g.extended;
+  f.len = g.len;
+  std::copy_n(g.data, 8, f.data.begin());
+  return f;
+}
+
+LinkHal::LinkHal(fwif::Transport& link) : link_(link), start_(std::chrono::steady_clock::now()) {}
+
+std::uint64_t LinkHal::micros() {
+  return static_cast<std::uint64_t>(
+      std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now() - start_).count());
+}
+
+std::uint32_t LinkHal::cycles() {
+  return static_cast<std::uint32_t>(std::chrono::steady_clock::now().time_since_epoch().count());
+}
+
+bool LinkHal::waitForFrame(std::chrono::microseconds timeout, fwif::IoStatus& status) {
+  status = fwif::IoStatus::Ok;
+  if (pending_) return true;
+  for (;;) {
+    const fwif::Received r = link_.receive(timeout);
+    status = r.status;
+    if (r.status != fwif::IoStatus::Ok) return false;
+    if (r.frame.fd || r.frame.rtr || r.frame.len > 8) {  // a classic-CAN controller never sees these
+      ++ignored_;
+      timeout = std::chrono::microseconds(0);
+      continue;
+    }
+    pending_ = toFirmware(r.frame);
+    return true;
+  }
+}
+
+bool LinkHal::receive(fw::Frame& out) {
+  fwif::IoStatus status;
+  if (!pending_ && !waitForFrame(std::chrono::microseconds(0), status)) return false;
+  out = *pending_;
+  pending_.reset();
+  return true;
+}
+
+bool LinkHal::transmit(const fw::Frame& f) { return link_.send(fromFirmware(f)) == fwif::IoStatus::Ok; }
+
+}  // namespace hil::fwlink

@@ -1,0 +1,41 @@
+#pragma once
+// The firmware core's HAL over one of the bench's links (firmware_iface's Transport): frames in
+// and out through the link, time from the host's monotonic clock, and a nanosecond counter as
+// the cycle counter. Used by the host process (hil_fw_host) and by the in-process firmware.
+
+#include <chrono>
+#include <cstdint>
+#include <optional>
+
+#include "firmware/core/hal.hpp"
+#include "firmware_iface/transport.hpp"
+
+namespace hil::fwlink {
+
+fw::Frame toFirmware(const fwif::CanFrame& f);
+fwif::CanFrame fromFirmware(const fw::Frame& f);
+
+class LinkHal final : public fw::Hal {
+ public:
+  explicit LinkHal(fwif::Transport& link);
+
+  std::uint64_t micros() override;
+  bool receive(fw::Frame& out) override;
+  bool transmit(const fw::Frame& f) override;
+  std::uint32_t cycles() override;
+  std::uint32_t cyclesPerMicrosecond() override { return 1000; }  // the counter counts ns
+
+  // Blocks up to `timeout` until a frame is waiting (it stays queued for receive()). False on
+  // timeout; `status` says why otherwise (Closed: the bench went away).
+  bool waitForFrame(std::chrono::microseconds timeout, fwif::IoStatus& status);
+  // Frames that are not classic CAN (FD, remote, 29-bit beyond the firmware's reach) dropped.
+  std::uint64_t ignored() const { return ignored_; }
+
+ private:
+  fwif::Transport& link_;
+  std::chrono::steady_clock::time_point start_;
+  std::optional<fw::Frame> pending_;
+  std::uint64_t ignored_ = 0;
+};
+
+}  // namespace hil::fwlink

@@ -1,0 +1,30 @@
+#include "firmware/targets/link/linked_firmware.hpp"
+
+namespace hil::fwlink {
+
+LinkedFirmware::LinkedFirmware(fwif::Transport& link, const fw::RobotConfig& config)
+    : config_(config),
+      hal_(link),
+      core_(std::make_unique<fw::Firmware>(config_, hal_)),
+      lockstep_(hal_),
+      free_(hal_) {}
+
+int LinkedFirmware::pollLockstep() {
+  const int answered = lockstep_.poll(*core_);
+  resetIfAsked();
+  return answered;
+}
+
+std::uint32_t LinkedFirmware::pollFreeRunning() {
+  const std::uint32_t next = free_.poll(*core_);
+  resetIfAsked();
+  return next;
+}
+
+void LinkedFirmware::resetIfAsked() {
+  if (!core_->resetRequested()) return;
+  core_ = std::make_unique<fw::Firmware>(config_, hal_);
+  ++resets_;
+}
+
+}  // namespace hil::fwlink

@@ -1,0 +1,66 @@
+#include "firmware/core/track_monitor.hpp"
+
+#include <gtest/gtest.h>
+
+namespace fw {
+namespace {
+
+constexpr std::uint64_t kMs = 1000;
+
+TEST(TrackMonitor, SaysFullOnlyAfterTheRangeStaysShortForTheDebounce) {
+  const StorageConfig c;
+  TrackMonitor m(c);
+  std::uint64_t t = 0;
+  for (; t < 300 * kMs; t += 20 * kMs) m.onStartRange(0.01f, true, t);
+  EXPECT_FALSE(m.full(t));
+  for (; t < 500 * kMs; t += 20 * kMs) m.onStartRange(0.01f, true, t);
+  EXPECT_TRUE(m.full(t));
+}
+
+TEST(TrackMonitor, ABallRollingPastTheStartLaserIsNotFull) {
+  const StorageConfig c;
+  TrackMonitor m(c);
+  std::uint64_t t = 0;
+  for (int k = 0; k < 50; ++k, t += 20 * kMs) {
+    const bool passing = k >= 10 && k < 20;  // 200 ms short, then the ball has rolled on
+    m.onStartRange(passing ? 0.005f : 0.21f, true, t);
+    EXPECT_FALSE(m.full(t)) << "at " << t / kMs << " ms";
+  }
+}
+
+TEST(TrackMonitor, LostReturnsChangeNothing) {
+  const StorageConfig c;
+  TrackMonitor m(c);
+  std::uint64_t t = 0;
+  for (; t < 600 * kMs; t += 20 * kMs) m.onStartRange((t / kMs) % 100 == 0 ? 1.2f : 0.01f, (t / kMs) % 100 != 0, t);
+  EXPECT_TRUE(m.full(t));
+}
+
+TEST(TrackMonitor, SaysEmptyAfterTheEndLaserStaysClear) {
+  const StorageConfig c;
+  TrackMonitor m(c);
+  std::uint64_t t = 0;
+  for (; t < 1000 * kMs; t += 20 * kMs) m.onEndRange(0.002f, true, t);
+  EXPECT_FALSE(m.empty(t));
+  const std::uint64_t cleared = t;
+  for (; t < cleared + c.empty_debounce_us - 20 * kMs; t += 20 * kMs) m.onEndRange(0.33f, true, t);
+  EXPECT_FALSE(m.empty(t));
+  for (; t < cleared + c.empty_debounce_us + 40 * kMs; t += 20 * kMs) m.onEndRange(0.33f, true, t);
+  EXPECT_TRUE(m.empty(t));
+}
+
+TEST(TrackMonitor, CountsTheBallsLyingInTheTrackOnceTheReadingSettles) {
+  const StorageConfig c;
+  TrackMonitor m(c);
+  const float d = 2.0f * c.ball_radius, length = static_cast<float>(c.track_capacity) * d + c.start_gap;
+  std::uint64_t t = 0;
+  for (; t < 200 * kMs; t += 20 * kMs) m.onStartRange(length - 3.0f * d, true, t);
+  EXPECT_EQ(m.ballsInTrack(), 0);  // not settled yet
+  for (; t < 600 * kMs; t += 20 * kMs) m.onStartRange(length - 3.0f * d + 0.002f, true, t);
+  EXPECT_EQ(m.ballsInTrack(), 3);
+  for (; t < 700 * kMs; t += 20 * kMs) m.onStartRange(0.0f, true, t);  // one dropping in
+  EXPECT_EQ(m.ballsInTrack(), 3);
+}
+
+}  // namespace
+}  // namespace fw
