@@ -41,9 +41,9 @@ class InprocEnd final : public Transport {
   Received receive(std::chrono::microseconds timeout) override {
     std::unique_lock lock(link_->mu);
     auto& q = link_->queue[side_];
-    const bool arrived = link_->ready.wait_for(lock, timeout, [&] {
-      return !q.empty() || (link_->opened == 2 && !link_->open[1 - side_]);
-    });
+    const auto ready = [&] { return !q.empty() || (link_->opened == 2 && !link_->open[1 - side_]); };
+    // A poll must not wait: a zero-timeout futex wait still sleeps out the timer slack (~50 µs).
+    const bool arrived = timeout.count() <= 0 ? ready() : link_->ready.wait_for(lock, timeout, ready);
     if (!q.empty()) {
       Received r{IoStatus::Ok, q.front(), 0};
       q.pop_front();

@@ -9,6 +9,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   # third-party tools the tests check the bench against
   python3-can python3-serial socat tshark can-utils nodejs
+  # the firmware core's Cortex-M4F build check (tests/firmware/cross_build_check.sh)
+  gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib
 )
 # NodeSource's nodejs brings npm and conflicts with Debian's npm package: add it only if missing.
 command -v npm >/dev/null 2>&1 || packages+=(npm)

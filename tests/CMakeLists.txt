@@ -93,6 +93,31 @@ hil_external_test(PythonCanSlcanExchangesFramesBothWays
   ${HIL_EXT}/check_python_can_slcan.sh $<TARGET_FILE:hil_link_echo>)
 
 hil_add_test(hil_firmware_tests
-  SOURCES firmware/axis_kalman_test.cpp firmware/nn_pid_test.cpp firmware/planners_test.cpp
+  SOURCES
+    firmware/angles_test.cpp
+    firmware/axis_kalman_test.cpp
+    firmware/ball_map_test.cpp
+    firmware/firmware_test.cpp
+    firmware/heading_filter_test.cpp
+    firmware/mission_test.cpp
+    firmware/nn_pid_test.cpp
+    firmware/planners_test.cpp
+    firmware/track_monitor_test.cpp
   DEPS hil::firmware_core
   LABELS firmware)
+
+hil_add_test(hil_bench_tests
+  SOURCES bench/closed_loop_test.cpp bench/host_process.cpp
+  DEPS hil::bench hil::firmware_link
+  LABELS bench)
+target_compile_definitions(hil_bench_tests PRIVATE HIL_FW_HOST="$<TARGET_FILE:hil_fw_host>")
+add_dependencies(hil_bench_tests hil_fw_host)
+
+hil_add_test(hil_firmware_crosscheck_tests
+  SOURCES firmware/messages_test.cpp firmware/config_test.cpp firmware/stereo_locator_test.cpp firmware/local_frame_test.cpp
+  DEPS hil::firmware_core hil::firmware_iface hil::sensors
+  LABELS firmware)
+
+add_test(NAME FirmwareCoreBuildsForCortexM4WithoutHeapExceptionsOrDouble
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/firmware/cross_build_check.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(FirmwareCoreBuildsForCortexM4WithoutHeapExceptionsOrDouble PROPERTIES LABELS "firmware;cross" SKIP_RETURN_CODE 77)

@@ -34,7 +34,6 @@ struct NavigationConfig {
   std::int32_t origin_lat_e7 = 419000000;   // the clearing point, 1e-7 degree (41.9° N)
   std::int32_t origin_lon_e7 = 1234000000;  // 123.4° E
   float declination = -0.167552f;  // rad, east positive (Shenyang ≈ 9.6° W)
-  float gnss_period = 0.1f;        // s between fixes
   float mag_sigma = 0.03f;         // rad, magnetic heading noise + residual bias
   float gyro_bias_walk = 1e-5f;    // rad/s per √s, random walk of the gyro bias
   float gyro_sigma = 0.0015f;      // rad/s, per sample

@@ -187,7 +187,9 @@ void Firmware::cycle(std::uint64_t now_us) {
   sendOutputs(mission_.update(in));
 
   ++cycles_run_;
-  const std::uint32_t us = (hal_.cycles() - start) / hal_.cyclesPerMicrosecond();
+  const std::uint32_t counts = hal_.cycles() - start;
+  busy_counts_ += counts;
+  const std::uint32_t us = counts / hal_.cyclesPerMicrosecond();
   timing_.last_us = saturate16(us);
   if (timing_.last_us > timing_.max_us) timing_.max_us = timing_.last_us;
   if (us > kCycleUs && timing_.overruns < 0xFFFF) ++timing_.overruns;

@@ -46,6 +46,8 @@ class Firmware {
   const Mission& mission() const { return mission_; }
   const FirmwareCounters& counters() const { return counters_; }
   std::uint32_t cyclesRun() const { return cycles_run_; }
+  // Cycle-counter counts spent in control cycles since start (for benchmarks and reports).
+  std::uint64_t busyCounts() const { return busy_counts_; }
 
  private:
   struct PoseAt {
@@ -77,6 +79,7 @@ class Firmware {
   bool clock_started_ = false;
   std::uint64_t boot_us_ = 0;
   std::uint32_t cycles_run_ = 0;
+  std::uint64_t busy_counts_ = 0;
   msg::Command pending_command_ = msg::Command::None;
   bool reset_requested_ = false;
   msg::FixQuality fix_quality_ = msg::FixQuality::Dgps;  // until a GNSS_STATUS says otherwise

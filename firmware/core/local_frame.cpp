@@ -19,9 +19,12 @@ LocalFrame::LocalFrame(std::int32_t origin_lat_e7, std::int32_t origin_lon_e7)
 }
 
 Point LocalFrame::toLocal(std::int32_t lat_e7, std::int32_t lon_e7) const {
-  // Wrapping subtraction: correct for any two points closer than 214° of longitude.
-  const auto dlat = static_cast<std::int32_t>(static_cast<std::uint32_t>(lat_e7) - static_cast<std::uint32_t>(lat0_));
-  const auto dlon = static_cast<std::int32_t>(static_cast<std::uint32_t>(lon_e7) - static_cast<std::uint32_t>(lon0_));
+  // In 64 bits, longitude reduced into ±180° so a field across the antimeridian still works.
+  constexpr std::int64_t kHalfTurn = 1800000000;  // 180° in 1e-7 degree
+  const std::int64_t dlat = static_cast<std::int64_t>(lat_e7) - lat0_;
+  std::int64_t dlon = static_cast<std::int64_t>(lon_e7) - lon0_;
+  if (dlon >= kHalfTurn) dlon -= 2 * kHalfTurn;
+  if (dlon < -kHalfTurn) dlon += 2 * kHalfTurn;
   return {static_cast<float>(dlon) * east_per_e7_, static_cast<float>(dlat) * north_per_e7_};
 }
 

@@ -34,12 +34,14 @@ Located StereoLocator::locate(float u_left, float v_left, float u_right, float v
   if (dir_z >= -1e-3f || disparity <= 0.0f) return {};
   const float z_ground = drop / -dir_z;
   const float z_stereo = cam_.baseline / disparity;
+  // Gate on the disparity the floor depth predicts: its noise is fixed in pixels, where a gate on
+  // depth would widen as Z² and let any small-disparity ghost through.
   const float sigma_n = cam_.pixel_sigma / cam_.fx;  // normalised pixel noise
+  const float sd_disparity = 1.41421356f * sigma_n;
+  if (std::fabs(disparity - cam_.baseline / z_ground) > 3.0f * sd_disparity) return {};
+  // Fuse the two depths by their variances at this depth (both grow as Z²).
   const float sd_ground = z_ground * z_ground * cos_pitch_ / drop * sigma_n;
-  const float sd_stereo = z_stereo * z_stereo / cam_.baseline * 1.41421356f * sigma_n;
-  const float gap = z_stereo - z_ground;
-  const float allowed = 3.0f * std::sqrt(sd_ground * sd_ground + sd_stereo * sd_stereo) + 0.03f;
-  if (std::fabs(gap) > allowed) return {};
+  const float sd_stereo = z_ground * z_ground / cam_.baseline * sd_disparity;
   const float w_ground = 1.0f / (sd_ground * sd_ground), w_stereo = 1.0f / (sd_stereo * sd_stereo);
   const float z = (w_ground * z_ground + w_stereo * z_stereo) / (w_ground + w_stereo);
   Located out;

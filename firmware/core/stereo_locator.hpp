@@ -3,8 +3,9 @@
 // OpenCV distortion model, by fixed-point iteration), then two depth estimates along the left
 // camera's ray — stereo (Z = B / disparity) and the ray's intersection with the plane of ball
 // centres (the ball lies on the floor) — fused by their variances, which grow as Z² for both
-// (stereo with 1/B, the ground ray with 1/camera height). A detection whose two depths disagree
-// beyond three sigma is not a ball on the floor (a ghost) and is rejected. The horizontal angle
+// (stereo with 1/B, the ground ray with 1/camera height). A detection whose disparity differs
+// from the one its floor depth predicts by more than three sigma is not a ball on the floor (a
+// ghost, or a mismatched pair) and is rejected. The horizontal angle
 // of the undistorted pixel is the paper's eq. 3: x_n = (u − c_x)/f_x = tan θ.
 
 #include "firmware/core/config.hpp"

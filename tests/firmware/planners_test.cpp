@@ -105,3 +105,26 @@ TEST(Planners, GeneticAlgorithmIsDeterministicPerSeed) {
 
 }  // namespace
 }  // namespace fw
+
+namespace fw {
+namespace {
+
+TEST(Planners, ResumableGeneticAlgorithmEqualsTheOneShotRun) {
+  Point balls[20];
+  Rng field(11);
+  for (Point& p : balls) p = {field.uniform() * 10.0f - 5.0f, field.uniform() * 10.0f - 5.0f};
+  auto a = std::make_unique<GaScratch>(), b = std::make_unique<GaScratch>();
+  Rng r1(5), r2(5);
+  const Route one = planGa(balls, 20, 8, GaParams{}, r1, *a);
+  GaRun run(*b);
+  run.begin(balls, 20, 8, GaParams{}, r2);
+  int calls = 0;
+  while (!run.advance(25)) ++calls;
+  EXPECT_EQ(calls, 19);  // 500 generations, 25 at a time
+  const Route two = run.best();
+  EXPECT_EQ(two.length, one.length);
+  EXPECT_EQ(std::vector<int>(two.order, two.order + 20), std::vector<int>(one.order, one.order + 20));
+}
+
+}  // namespace
+}  // namespace fw

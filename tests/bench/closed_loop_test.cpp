@@ -1,0 +1,169 @@
+#include "bench/closed_loop.hpp"
+
+#include <signal.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include <gtest/gtest.h>
+
+#include "common/units.hpp"
+
+#include "firmware/targets/link/linked_firmware.hpp"
+#include "firmware_iface/inproc_transport.hpp"
+#include "firmware_iface/unix_transport.hpp"
+#include "host_process.hpp"
+#include "plant/truth.hpp"
+
+namespace hil::bench {
+namespace {
+
+using namespace std::chrono_literals;
+
+ClosedLoopDef threeBalls(std::uint64_t seed = 1) {
+  ClosedLoopDef def;
+  def.seed = seed;
+  def.plant.scatter.count = 3;
+  return def;
+}
+
+std::string socketPath(const char* name) { return "/tmp/hil_" + std::to_string(::getpid()) + "_" + name + ".sock"; }
+
+TEST(ClosedLoop, ReferenceFirmwareCollectsAndServesThreeBallsInProcess) {
+  const fwif::Catalogue cat = fwif::Catalogue::robot();
+  fwif::InprocHub hub;
+  auto bench_end = hub.open("fw");
+  auto fw_end = hub.open("fw");
+  fwlink::LinkedFirmware fw(*fw_end);
+  ClosedLoop loop(threeBalls(), cat, *bench_end, &fw);
+  ASSERT_EQ(loop.runUntil(SimTime::seconds(90.0)), LoopEnd::Reached);
+  EXPECT_EQ(loop.plant().truth().captured, 3);
+  EXPECT_EQ(loop.plant().truth().cleared, 3);
+  EXPECT_GT(loop.firmware().wheel_commands, 17000u);  // one per 5 ms cycle over 90 s
+  EXPECT_EQ(loop.firmware().unknown_frames, 0u);
+  EXPECT_EQ(fw.firmware().counters().bad_frames, 0u);
+  ASSERT_TRUE(loop.firmware().pose.has_value());
+}
+
+TEST(ClosedLoop, ReferenceFirmwaresPoseEstimateFollowsTheTruth) {
+  const fwif::Catalogue cat = fwif::Catalogue::robot();
+  fwif::InprocHub hub;
+  auto bench_end = hub.open("fw");
+  auto fw_end = hub.open("fw");
+  fwlink::LinkedFirmware fw(*fw_end);
+  ClosedLoop loop(threeBalls(3), cat, *bench_end, &fw);
+  double sum = 0.0, worst = 0.0, worst_heading = 0.0;
+  int n = 0;
+  for (int k = 1; k <= 600; ++k) {  // 60 s, compared every 100 ms once booted
+    ASSERT_EQ(loop.runUntil(SimTime::ms(100 * k)), LoopEnd::Reached);
+    if (k <= 20 || !loop.firmware().pose) continue;
+    const auto& pose = *loop.firmware().pose;
+    const auto& truth = loop.plant().truth().chassis.pose;
+    const double e = std::hypot(pose[0] - truth.position.x(), pose[1] - truth.position.y());
+    sum += e;
+    worst = std::max(worst, e);
+    worst_heading = std::max(worst_heading, std::abs(std::remainder(pose[2] - truth.heading, 2.0 * kPi)));
+    ++n;
+  }
+  const double mean = sum / n;
+  std::printf("pose error over %d samples: mean %.3f m, max %.3f m, heading max %.4f rad\n", n, mean, worst, worst_heading);
+  // GNSS with a 0.15 m-per-axis Gauss–Markov bias and R = 3 m² (the paper's) bounds what fusion can do.
+  EXPECT_LT(mean, 0.30);
+  EXPECT_LT(worst, 0.60);
+  EXPECT_LT(worst_heading, 0.06);
+}
+
+struct HostRun {
+  fwif::UnixListener listener;
+  testing::ChildProcess child;
+  std::unique_ptr<fwif::Transport> link;
+  explicit HostRun(const std::string& path)
+      : listener(path), child({HIL_FW_HOST, "unix://" + path, "--verbose"}), link(listener.accept(10s)) {}
+};
+
+TEST(HostFirmware, HandshakesOverUnixRunsLockstepAndExitsCleanlyOnSigterm) {
+  const fwif::Catalogue cat = fwif::Catalogue::robot();
+  HostRun host(socketPath("sigterm"));
+  ASSERT_NE(host.link, nullptr) << host.child.stderrText();
+  ClosedLoop loop(threeBalls(), cat, *host.link);
+  ASSERT_EQ(loop.runUntil(SimTime::seconds(5.0)), LoopEnd::Reached) << host.child.stderrText();
+  EXPECT_GE(loop.lastReached(), SimTime::seconds(4.99));
+  EXPECT_GE(loop.firmware().wheel_commands, 999u);
+  ASSERT_TRUE(loop.firmware().state.has_value());
+  EXPECT_EQ((*loop.firmware().state)[0], 2.0);  // Scan: booted and looking around
+  host.child.signal(SIGTERM);
+  EXPECT_EQ(host.child.wait(5s), 0) << host.child.stderrText();
+  EXPECT_NE(host.child.stderrText().find("cycles"), std::string::npos);
+}
+
+TEST(HostFirmware, DrivesThePlantExactlyAsTheInProcessFirmwareDoes) {
+  const fwif::Catalogue cat = fwif::Catalogue::robot();
+  fwif::InprocHub hub;
+  auto bench_end = hub.open("fw");
+  auto fw_end = hub.open("fw");
+  fwlink::LinkedFirmware fw(*fw_end);
+  ClosedLoop in_process(threeBalls(7), cat, *bench_end, &fw);
+  ASSERT_EQ(in_process.runUntil(SimTime::seconds(20.0)), LoopEnd::Reached);
+
+  HostRun host(socketPath("same"));
+  ASSERT_NE(host.link, nullptr);
+  ClosedLoop hosted(threeBalls(7), cat, *host.link);
+  ASSERT_EQ(hosted.runUntil(SimTime::seconds(20.0)), LoopEnd::Reached);
+  EXPECT_EQ(plant::hashTruth(hosted.plant().truth()), plant::hashTruth(in_process.plant().truth()));
+  EXPECT_EQ(hosted.stops(), in_process.stops());
+  EXPECT_EQ(hosted.firmware().wheel_commands, in_process.firmware().wheel_commands);
+}
+
+TEST(HostFirmware, AFirmwareThatStopsAnsweringEndsTheRunAsAHangAndOneThatDiesAsGone) {
+  const fwif::Catalogue cat = fwif::Catalogue::robot();
+  HostRun host(socketPath("hang"));
+  ASSERT_NE(host.link, nullptr);
+  ClosedLoopDef def = threeBalls();
+  def.lockstep.step_timeout = 300ms;
+  ClosedLoop loop(def, cat, *host.link);
+  ASSERT_EQ(loop.runUntil(SimTime::seconds(1.0)), LoopEnd::Reached);
+  host.child.signal(SIGSTOP);
+  EXPECT_EQ(loop.runUntil(SimTime::seconds(2.0)), LoopEnd::FirmwareHang);
+  EXPECT_GE(loop.lastReached(), SimTime::seconds(1.0) - SimTime::ms(5));
+  host.child.signal(SIGKILL);
+  EXPECT_EQ(host.child.wait(5s), 128 + SIGKILL);
+  EXPECT_EQ(loop.runUntil(SimTime::seconds(3.0)), LoopEnd::FirmwareGone);
+}
+
+TEST(HostFirmware, FreeRunningSendsCommandsOnItsOwnClockWithoutSync) {
+  const std::string path = socketPath("free");
+  fwif::UnixListener listener(path);
+  testing::ChildProcess child({HIL_FW_HOST, "unix://" + path, "--free-running"});
+  auto link = listener.accept(10s);
+  ASSERT_NE(link, nullptr) << child.stderrText();
+  const fwif::Catalogue cat = fwif::Catalogue::robot();
+  int wheel = 0, step_done = 0;
+  const auto until = std::chrono::steady_clock::now() + 1s;
+  while (std::chrono::steady_clock::now() < until) {
+    const fwif::Received r = link->receive(50ms);
+    if (r.status != fwif::IoStatus::Ok) continue;
+    fwif::Group g;
+    fwif::GroupValues v;
+    if (cat.decode(r.frame, g, v) != fwif::DecodeStatus::Ok) continue;
+    wheel += g == fwif::Group::WheelCmd;
+    step_done += g == fwif::Group::StepDone;
+  }
+  EXPECT_GT(wheel, 20);  // 200 in a second on an idle machine; a loaded one still gets some
+  EXPECT_EQ(step_done, 0);
+  child.signal(SIGTERM);
+  EXPECT_EQ(child.wait(5s), 0) << child.stderrText();
+}
+
+TEST(HostFirmware, RefusesABadUrlWithExitStatus2AndSaysWhy) {
+  testing::ChildProcess bad_scheme({HIL_FW_HOST, "bogus://x"});
+  EXPECT_EQ(bad_scheme.wait(5s), 2);
+  EXPECT_NE(bad_scheme.stderrText().find("bogus"), std::string::npos) << bad_scheme.stderrText();
+  testing::ChildProcess no_bench({HIL_FW_HOST, "unix:///nonexistent/dir/x.sock?connect_timeout_ms=100"});
+  EXPECT_EQ(no_bench.wait(5s), 2);
+  EXPECT_NE(no_bench.stderrText().find("/nonexistent/dir/x.sock"), std::string::npos) << no_bench.stderrText();
+}
+
+}  // namespace
+}  // namespace hil::bench

@@ -1,0 +1,145 @@
+#include "firmware/core/firmware.hpp"
+
+#include <deque>
+#include <map>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "firmware/core/lockstep.hpp"
+#include "firmware/core/run_loops.hpp"
+
+namespace fw {
+namespace {
+
+// A HAL over two in-memory queues: what a board's CAN peripheral would hold.
+struct QueueHal final : Hal {
+  std::deque<Frame> rx;
+  std::vector<Frame> tx;
+  std::uint32_t clock_ns = 0;
+  std::uint64_t micros() override { return 0; }
+  bool receive(Frame& out) override {
+    if (rx.empty()) return false;
+    out = rx.front();
+    rx.pop_front();
+    return true;
+  }
+  bool transmit(const Frame& f) override {
+    tx.push_back(f);
+    return true;
+  }
+  std::uint32_t cycles() override { return clock_ns += 1500; }  // each read: 1.5 µs later
+  std::uint32_t cyclesPerMicrosecond() override { return 1000; }
+};
+
+Frame sync(std::uint64_t t) {
+  Frame f;
+  f.id = kSyncId;
+  f.len = 5;
+  writeLe(f, 0, 40, t);
+  return f;
+}
+
+TEST(Firmware, SendsEachReportAtItsCatalogueCycleTime) {
+  QueueHal hal;
+  Firmware fw(RobotConfig{}, hal);
+  LockstepLoop loop(hal);
+  for (std::uint64_t t = 0; t < 1000000; t += 5000) {  // 1 s of 5 ms stops
+    hal.rx.push_back(sync(t));
+    ASSERT_EQ(loop.poll(fw), 1);
+  }
+  std::map<std::uint32_t, int> count;
+  std::uint32_t steps = 0;
+  for (const Frame& f : hal.tx) {
+    ++count[f.id];
+    if (f.id == kStepDoneId) {
+      ++steps;
+      EXPECT_EQ(readLe(f, 40, 24), 5000u);  // wake again in one cycle
+    }
+  }
+  EXPECT_EQ(steps, 200u);
+  EXPECT_EQ(count[msg::kWheelCmdId], 200);    // 5 ms
+  EXPECT_EQ(count[msg::kMechCmdId], 50);      // 20 ms
+  EXPECT_EQ(count[msg::kPoseEstId], 50);      // 20 ms
+  EXPECT_EQ(count[msg::kFwStateId], 10);      // 100 ms
+  EXPECT_EQ(count[msg::kLoopTimingId], 10);   // 100 ms
+  EXPECT_EQ(fw.cyclesRun(), 200u);
+}
+
+TEST(Firmware, HeartbeatCountsAndLoopTimingReportsTheMeasuredCycle) {
+  QueueHal hal;
+  Firmware fw(RobotConfig{}, hal);
+  LockstepLoop loop(hal);
+  for (std::uint64_t t = 0; t < 500000; t += 5000) {
+    hal.rx.push_back(sync(t));
+    loop.poll(fw);
+  }
+  std::vector<int> beats;
+  msg::LoopTiming timing;
+  for (const Frame& f : hal.tx) {
+    msg::FwState s;
+    if (msg::parse(f, s)) beats.push_back(s.heartbeat);
+    msg::parse(f, timing);
+  }
+  ASSERT_EQ(beats.size(), 5u);
+  for (std::size_t i = 0; i < beats.size(); ++i) EXPECT_EQ(beats[i], static_cast<int>(i));
+  EXPECT_EQ(timing.last_us, 1);  // two counter reads 1.5 µs apart, truncated
+  EXPECT_EQ(timing.overruns, 0);
+  EXPECT_GT(timing.cycles, 0);
+}
+
+TEST(Firmware, HandlesInputsSentBeforeASyncAsArrivedAtItsTime) {
+  QueueHal hal;
+  Firmware fw(RobotConfig{}, hal);
+  LockstepLoop loop(hal);
+  // Encoders 5 ms apart, delivered just before each SYNC: 10 counts per 5 ms is a known speed.
+  const float metres_per_count = 2.0f * 3.14159265f * 0.05f / 1320.0f;
+  for (int k = 0; k < 400; ++k) {
+    const std::uint64_t t = static_cast<std::uint64_t>(k) * 5000;
+    hal.rx.push_back(msg::pack(msg::Encoders{10 * k, 10 * k}));
+    hal.rx.push_back(sync(t));
+    loop.poll(fw);
+  }
+  EXPECT_NEAR(fw.estimator().speed(), 10.0f * metres_per_count / 0.005f, 1e-4f);
+}
+
+TEST(Firmware, CountsFramesItCannotUseWithoutStopping) {
+  QueueHal hal;
+  Firmware fw(RobotConfig{}, hal);
+  LockstepLoop loop(hal);
+  Frame unknown;
+  unknown.id = 0x5A5;
+  unknown.len = 8;
+  Frame short_encoders = msg::pack(msg::Encoders{1, 2});
+  short_encoders.len = 3;
+  msg::CameraDetection orphan;  // a detection without its CAMERA_FRAME
+  hal.rx.push_back(unknown);
+  hal.rx.push_back(short_encoders);
+  hal.rx.push_back(msg::pack(orphan));
+  hal.rx.push_back(sync(0));
+  EXPECT_EQ(loop.poll(fw), 1);
+  EXPECT_EQ(fw.counters().unknown_frames, 1u);
+  EXPECT_EQ(fw.counters().bad_frames, 2u);
+}
+
+TEST(Firmware, AsksForAResetOnTheBenchsCommand) {
+  QueueHal hal;
+  Firmware fw(RobotConfig{}, hal);
+  fw.handle(msg::pack(msg::BenchControl{msg::Command::Reset, msg::Mode::Lockstep}), 0);
+  EXPECT_TRUE(fw.resetRequested());
+}
+
+TEST(LockstepLoop, UnwrapsThe40BitSyncTime) {
+  QueueHal hal;
+  Firmware fw(RobotConfig{}, hal);
+  LockstepLoop loop(hal);
+  const std::uint64_t wrap = 1ULL << 40;
+  hal.rx.push_back(sync(wrap - 5000));
+  loop.poll(fw);
+  hal.rx.push_back(sync(0));  // the next stop, after the wrap
+  loop.poll(fw);
+  EXPECT_EQ(loop.now(), wrap);
+}
+
+}  // namespace
+}  // namespace fw
