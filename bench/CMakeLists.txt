@@ -1,5 +1,29 @@
-# The bench: the closed loop of plant, sensors and firmware (scenarios, checks and reports follow).
+# The bench: scenarios, the closed loop of plant, sensors and firmware, checks and reports.
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
+
 hil_add_module(bench
-  SOURCES actuation.cpp closed_loop.cpp sensor_frames.cpp
-  PUBLIC_DEPS hil::sensors hil::firmware_iface
-  PRIVATE_DEPS hil::firmware_link)
+  SOURCES
+    actuation.cpp
+    checks/check.cpp
+    checks/checks.cpp
+    checks/command_check.cpp
+    checks/cycle_check.cpp
+    checks/estimator_check.cpp
+    checks/latency_check.cpp
+    checks/loop_time_check.cpp
+    checks/mission_check.cpp
+    checks/safety_check.cpp
+    checks/serve_check.cpp
+    closed_loop.cpp
+    firmware_process.cpp
+    report.cpp
+    run.cpp
+    scenario.cpp
+    sensor_frames.cpp
+    trajectory_picture.cpp
+    yaml_reader.cpp
+  PUBLIC_DEPS hil::sensors hil::firmware_iface yaml-cpp
+  PRIVATE_DEPS hil::firmware_link nlohmann_json::nlohmann_json opencv_core opencv_imgproc opencv_imgcodecs)
+target_include_directories(hil_bench SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

@@ -25,16 +25,32 @@ ClosedLoop::ClosedLoop(const ClosedLoopDef& def, const fwif::Catalogue& catalogu
       step_(def.step) {}
 
 LoopEnd ClosedLoop::runUntil(SimTime end) {
+  bool stopped = false;
+  while (plant_.now() < end)
+    if (const LoopEnd e = next(end, stopped); e != LoopEnd::Reached) return e;
+  return LoopEnd::Reached;
+}
+
+LoopEnd ClosedLoop::next(SimTime end, bool& stopped) {
+  stopped = false;
   while (plant_.now() < end) {
     const SimTime t = plant_.now();
-    if (t >= wakeup_ || !inputs_.empty()) {
-      if (const LoopEnd e = exchange(t); e != LoopEnd::Reached) return e;
+    // At most one stop per plant time: a firmware asking to wake "now" again cannot spin the bench.
+    if ((t >= wakeup_ || !inputs_.empty()) && t != exchanged_at_) {
+      exchanged_at_ = t;
+      const LoopEnd e = exchange(t);
+      stopped = e == LoopEnd::Reached;
+      return e;
     }
-    plant_.step(t, step_);
-    events_.insert(events_.end(), plant_.events().begin(), plant_.events().end());
-    for (const sensors::SensorSample& s : sensors_.update(plant_.truth())) appendFrames(s, catalogue_, inputs_);
+    stepPlant();
   }
   return LoopEnd::Reached;
+}
+
+void ClosedLoop::stepPlant() {
+  plant_.step(plant_.now(), step_);
+  events_.insert(events_.end(), plant_.events().begin(), plant_.events().end());
+  for (const sensors::SensorSample& s : sensors_.update(plant_.truth())) appendFrames(s, catalogue_, inputs_);
 }
 
 LoopEnd ClosedLoop::exchange(SimTime t) {
@@ -46,7 +62,12 @@ LoopEnd ClosedLoop::exchange(SimTime t) {
     if (in_process_ != nullptr) in_process_->pollLockstep();
     out = lockstep_.finish();
   }
+  stop_.t = t;
+  stop_.to_firmware.swap(inputs_);
   inputs_.clear();
+  stop_.from_firmware = std::move(out.from_firmware);
+  stop_.events = std::span<const plant::PlantEvent>(events_).subspan(events_reported_);
+  events_reported_ = events_.size();
   switch (out.status) {
     case fwif::StepOutcome::Status::Done: break;
     case fwif::StepOutcome::Status::Timeout: return LoopEnd::FirmwareHang;
@@ -54,8 +75,8 @@ LoopEnd ClosedLoop::exchange(SimTime t) {
     case fwif::StepOutcome::Status::Error: return LoopEnd::LinkError;
   }
   if (log_ != nullptr)
-    for (const fwif::CanFrame& f : out.from_firmware) log_->write(t, wallNs(), fwif::Direction::FromFirmware, f);
-  applyFirmwareFrames(out.from_firmware, catalogue_, t, plant_, view_);
+    for (const fwif::CanFrame& f : stop_.from_firmware) log_->write(t, wallNs(), fwif::Direction::FromFirmware, f);
+  applyFirmwareFrames(stop_.from_firmware, catalogue_, t, plant_, view_);
   wakeup_ = out.next_wakeup;
   return LoopEnd::Reached;
 }

@@ -7,6 +7,7 @@
 // it reached; the bench itself never waits longer than the lockstep timeout.
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "bench/actuation.hpp"
@@ -39,6 +40,16 @@ enum class LoopEnd : std::uint8_t {
   LinkError,
 };
 
+// One lockstep stop as it happened: what went to the firmware before SYNC(t), what came back
+// before STEP_DONE(t), and the plant events since the previous stop. The plant's truth at the
+// stop is ClosedLoop::plant().truth() until the next call.
+struct StopRecord {
+  SimTime t;
+  std::vector<fwif::CanFrame> to_firmware;
+  std::vector<fwif::CanFrame> from_firmware;
+  std::span<const plant::PlantEvent> events;
+};
+
 class ClosedLoop {
  public:
   // `in_process`: a firmware on the other end of `link` in this thread (polled at each stop);
@@ -48,6 +59,10 @@ class ClosedLoop {
 
   // Runs until simulated time `end` (or a firmware failure); may be called again to go on.
   LoopEnd runUntil(SimTime end);
+  // Runs to the next stop, or to `end` when none comes first; `stopped` says which. After a
+  // stop, lastStop() describes it (valid until the next call). A failure ends the run.
+  LoopEnd next(SimTime end, bool& stopped);
+  const StopRecord& lastStop() const { return stop_; }
 
   const plant::Plant& plant() const { return plant_; }
   const FirmwareView& firmware() const { return view_; }
@@ -57,6 +72,7 @@ class ClosedLoop {
 
  private:
   LoopEnd exchange(SimTime t);
+  void stepPlant();
 
   const fwif::Catalogue& catalogue_;
   plant::Plant plant_;
@@ -66,8 +82,11 @@ class ClosedLoop {
   fwif::FrameLog* log_;
   SimTime step_;
   SimTime wakeup_ = SimTime::us(0);  // the firmware's next wake-up (first stop at t = 0)
+  SimTime exchanged_at_ = SimTime::min();
   std::vector<fwif::CanFrame> inputs_;
   std::vector<plant::PlantEvent> events_;
+  std::size_t events_reported_ = 0;  // events_ up to here went out with an earlier stop
+  StopRecord stop_;
   FirmwareView view_;
 };
 

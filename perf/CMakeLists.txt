@@ -4,8 +4,7 @@ hil_add_program(hil_perf_firmware_iface SOURCES firmware_iface_bench.cpp
   DEPS hil::firmware_iface hil::firmware_core benchmark::benchmark util)
 hil_add_program(hil_perf_firmware SOURCES firmware_bench.cpp
   DEPS hil::bench hil::firmware_link hil::firmware_core benchmark::benchmark)
-hil_add_program(hil_perf_bench SOURCES bench_loop_bench.cpp ${PROJECT_SOURCE_DIR}/tests/bench/host_process.cpp
+hil_add_program(hil_perf_bench SOURCES bench_loop_bench.cpp
   DEPS hil::bench hil::firmware_link benchmark::benchmark)
-target_include_directories(hil_perf_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(hil_perf_bench PRIVATE HIL_FW_HOST="$<TARGET_FILE:hil_fw_host>")
 add_dependencies(hil_perf_bench hil_fw_host)

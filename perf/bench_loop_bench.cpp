@@ -10,7 +10,7 @@
 #include <unistd.h>
 
 #include "bench/closed_loop.hpp"
-#include "bench/host_process.hpp"
+#include "bench/firmware_process.hpp"
 #include "firmware/targets/link/linked_firmware.hpp"
 #include "firmware_iface/inproc_transport.hpp"
 #include "firmware_iface/unix_transport.hpp"
@@ -56,7 +56,7 @@ void BM_ClosedLoopHostProcessUnix(benchmark::State& state) {
   for (auto _ : state) {
     const auto start = std::chrono::steady_clock::now();
     fwif::UnixListener listener(path);
-    hil::testing::ChildProcess child({HIL_FW_HOST, "unix://" + path + "?spin_us=" + std::to_string(spin.count())});
+    hil::bench::ChildProcess child({HIL_FW_HOST, "unix://" + path + "?spin_us=" + std::to_string(spin.count())});
     auto link = listener.accept(std::chrono::seconds(10));
     if (!link) {
       state.SkipWithError("hil_fw_host did not connect");

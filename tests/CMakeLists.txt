@@ -107,11 +107,13 @@ hil_add_test(hil_firmware_tests
   LABELS firmware)
 
 hil_add_test(hil_bench_tests
-  SOURCES bench/closed_loop_test.cpp bench/host_process.cpp
+  SOURCES bench/checks_test.cpp bench/closed_loop_test.cpp bench/run_test.cpp bench/scenario_test.cpp
   DEPS hil::bench hil::firmware_link
   LABELS bench)
-target_compile_definitions(hil_bench_tests PRIVATE HIL_FW_HOST="$<TARGET_FILE:hil_fw_host>")
-add_dependencies(hil_bench_tests hil_fw_host)
+hil_add_program(hil_scripted_firmware SOURCES bench/scripted_firmware.cpp DEPS hil::firmware_link CLI11::CLI11)
+target_compile_definitions(hil_bench_tests PRIVATE HIL_FW_HOST="$<TARGET_FILE:hil_fw_host>"
+  HIL_SCRIPTED_FIRMWARE="$<TARGET_FILE:hil_scripted_firmware>" HIL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(hil_bench_tests hil_fw_host hil_scripted_firmware)
 
 hil_add_test(hil_firmware_crosscheck_tests
   SOURCES firmware/messages_test.cpp firmware/config_test.cpp firmware/stereo_locator_test.cpp firmware/local_frame_test.cpp
@@ -121,3 +123,8 @@ hil_add_test(hil_firmware_crosscheck_tests
 add_test(NAME FirmwareCoreBuildsForCortexM4WithoutHeapExceptionsOrDouble
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/firmware/cross_build_check.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(FirmwareCoreBuildsForCortexM4WithoutHeapExceptionsOrDouble PROPERTIES LABELS "firmware;cross" SKIP_RETURN_CODE 77)
+
+add_test(NAME HilbenchCommandLineReportsAndExitStatuses
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench/cli_test.sh $<TARGET_FILE:hilbench> ${PROJECT_SOURCE_DIR}
+          $<TARGET_FILE:hil_scripted_firmware>)
+set_tests_properties(HilbenchCommandLineReportsAndExitStatuses PROPERTIES LABELS bench)

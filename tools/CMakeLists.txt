@@ -3,3 +3,5 @@ hil_add_program(hil_dbc SOURCES hil_dbc.cpp DEPS hil::firmware_iface CLI11::CLI1
 hil_add_program(hil_link_echo SOURCES hil_link_echo.cpp DEPS hil::firmware_iface CLI11::CLI11)
 hil_add_program(plan_compare SOURCES plan_compare.cpp DEPS hil::firmware_core CLI11::CLI11)
 hil_add_program(train_pid SOURCES train_pid.cpp DEPS hil::firmware_core hil::common CLI11::CLI11)
+hil_add_program(hilbench SOURCES hilbench.cpp DEPS hil::bench CLI11::CLI11)
+add_dependencies(hilbench hil_fw_host)

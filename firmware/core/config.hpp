@@ -16,6 +16,8 @@ struct DriveConfig {
   float track_width = 0.30f;       // m between the wheels' contact lines
   std::int32_t counts_per_rev = 1320;  // encoder counts per wheel revolution (quadrature)
   float max_wheel_rpm = 190.0f;    // commands are clamped here (the motors top out at 200)
+  float max_accel = 1.5f;          // m/s², forward acceleration of the commanded motion
+  float max_yaw_accel = 5.0f;      // rad/s², angular acceleration of the commanded motion
 };
 
 struct CameraConfig {

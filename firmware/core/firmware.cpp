@@ -201,7 +201,8 @@ void Firmware::send(const Frame& f) {
 }
 
 void Firmware::sendOutputs(const MissionOutputs& out) {
-  const WheelRpm w = wheelRpm(out.motion, c_.drive);
+  motion_ = limitRate(out.motion, motion_, static_cast<float>(kCycleUs) * 1e-6f, c_.drive);
+  const WheelRpm w = wheelRpm(motion_, c_.drive);
   send(msg::pack(msg::WheelCmd{w.left, w.right, wheel_counter_++}));
   const std::uint32_t slot = cycles_run_ % 20;
   if (slot % 4 == 1) {

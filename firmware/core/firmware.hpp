@@ -92,6 +92,7 @@ class Firmware {
   int detections_seen_ = 0;
   PoseAt camera_pose_;
 
+  Motion motion_;  // the last commanded motion, rate-limited
   std::uint8_t wheel_counter_ = 0, mech_counter_ = 0, heartbeat_ = 0;
   msg::LoopTiming timing_;
   FirmwareCounters counters_;

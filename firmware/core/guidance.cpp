@@ -19,6 +19,11 @@ WheelRpm wheelRpm(Motion m, const DriveConfig& drive) {
   return w;
 }
 
+Motion limitRate(Motion target, Motion last, float dt, const DriveConfig& drive) {
+  const auto step = [](float to, float from, float max) { return to > from + max ? from + max : (to < from - max ? from - max : to); };
+  return {step(target.v, last.v, drive.max_accel * dt), step(target.omega, last.omega, drive.max_yaw_accel * dt)};
+}
+
 Motion Guidance::toward(Point target, Point pos, float yaw, float speed) {
   const Point r = toRobotFrame(target, pos, yaw);
   bearing_ = paperBearing(r.x, r.y);

@@ -21,6 +21,9 @@ struct WheelRpm {
 };
 
 WheelRpm wheelRpm(Motion m, const DriveConfig& drive);
+// `target` moved from `last` by at most the drive's acceleration limits over dt seconds: every
+// command the firmware sends, state changes included, stays within them.
+Motion limitRate(Motion target, Motion last, float dt, const DriveConfig& drive);
 
 class Guidance {
  public:

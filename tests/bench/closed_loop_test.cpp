@@ -14,7 +14,7 @@
 #include "firmware/targets/link/linked_firmware.hpp"
 #include "firmware_iface/inproc_transport.hpp"
 #include "firmware_iface/unix_transport.hpp"
-#include "host_process.hpp"
+#include "bench/firmware_process.hpp"
 #include "plant/truth.hpp"
 
 namespace hil::bench {
@@ -77,7 +77,7 @@ TEST(ClosedLoop, ReferenceFirmwaresPoseEstimateFollowsTheTruth) {
 
 struct HostRun {
   fwif::UnixListener listener;
-  testing::ChildProcess child;
+  ChildProcess child;
   std::unique_ptr<fwif::Transport> link;
   explicit HostRun(const std::string& path)
       : listener(path), child({HIL_FW_HOST, "unix://" + path, "--verbose"}), link(listener.accept(10s)) {}
@@ -135,7 +135,7 @@ TEST(HostFirmware, AFirmwareThatStopsAnsweringEndsTheRunAsAHangAndOneThatDiesAsG
 TEST(HostFirmware, FreeRunningSendsCommandsOnItsOwnClockWithoutSync) {
   const std::string path = socketPath("free");
   fwif::UnixListener listener(path);
-  testing::ChildProcess child({HIL_FW_HOST, "unix://" + path, "--free-running"});
+  ChildProcess child({HIL_FW_HOST, "unix://" + path, "--free-running"});
   auto link = listener.accept(10s);
   ASSERT_NE(link, nullptr) << child.stderrText();
   const fwif::Catalogue cat = fwif::Catalogue::robot();
@@ -157,10 +157,10 @@ TEST(HostFirmware, FreeRunningSendsCommandsOnItsOwnClockWithoutSync) {
 }
 
 TEST(HostFirmware, RefusesABadUrlWithExitStatus2AndSaysWhy) {
-  testing::ChildProcess bad_scheme({HIL_FW_HOST, "bogus://x"});
+  ChildProcess bad_scheme({HIL_FW_HOST, "bogus://x"});
   EXPECT_EQ(bad_scheme.wait(5s), 2);
   EXPECT_NE(bad_scheme.stderrText().find("bogus"), std::string::npos) << bad_scheme.stderrText();
-  testing::ChildProcess no_bench({HIL_FW_HOST, "unix:///nonexistent/dir/x.sock?connect_timeout_ms=100"});
+  ChildProcess no_bench({HIL_FW_HOST, "unix:///nonexistent/dir/x.sock?connect_timeout_ms=100"});
   EXPECT_EQ(no_bench.wait(5s), 2);
   EXPECT_NE(no_bench.stderrText().find("/nonexistent/dir/x.sock"), std::string::npos) << no_bench.stderrText();
 }

@@ -1,5 +1,6 @@
 #include "firmware/core/firmware.hpp"
 
+#include <cmath>
 #include <deque>
 #include <map>
 #include <vector>
@@ -64,6 +65,34 @@ TEST(Firmware, SendsEachReportAtItsCatalogueCycleTime) {
   EXPECT_EQ(count[msg::kFwStateId], 10);      // 100 ms
   EXPECT_EQ(count[msg::kLoopTimingId], 10);   // 100 ms
   EXPECT_EQ(fw.cyclesRun(), 200u);
+}
+
+TEST(Firmware, WheelCommandsStayWithinTheDriveAccelerationLimits) {
+  QueueHal hal;
+  const RobotConfig config;
+  Firmware fw(config, hal);
+  LockstepLoop loop(hal);
+  float last_omega = 0.0f, peak_omega = 0.0f;
+  const float k = 2.0f * 3.14159265f * config.drive.wheel_radius / 60.0f;  // rpm → m/s
+  for (std::uint64_t t = 0; t < 4000000; t += 5000) {  // boot, then the scan turn starts
+    if (t % 100000 == 0) {
+      hal.rx.push_back(msg::pack(msg::GnssFix{config.nav.origin_lat_e7, config.nav.origin_lon_e7}));
+      hal.rx.push_back(msg::pack(msg::ImuHeading{0.0f, 0}));
+    }
+    hal.rx.push_back(sync(t));
+    hal.tx.clear();
+    loop.poll(fw);
+    for (const Frame& f : hal.tx) {
+      msg::WheelCmd w;
+      if (!msg::parse(f, w)) continue;
+      const float omega = (w.right_rpm - w.left_rpm) * k / config.drive.track_width;
+      EXPECT_LE(std::fabs(omega - last_omega), config.drive.max_yaw_accel * 0.005f + 0.004f) << "at " << t << " us";
+      peak_omega = std::fmax(peak_omega, std::fabs(omega));
+      last_omega = omega;
+    }
+  }
+  EXPECT_EQ(fw.mission().state(), msg::State::Scan);
+  EXPECT_NEAR(peak_omega, config.mission.scan_rate, 0.01f);  // the ramp reached the scan rate
 }
 
 TEST(Firmware, HeartbeatCountsAndLoopTimingReportsTheMeasuredCycle) {

@@ -2,6 +2,8 @@
 //   hil_fw_host unix:///tmp/bench.sock            lockstep (the bench's SYNC time is its clock)
 //   hil_fw_host socketcan://vcan0 --free-running  its own monotonic clock, for real-time benches
 //   hil_fw_host slcan:///dev/ttyACM0?baud=921600
+// In lockstep LOOP_TIMING reports 0 µs loops (the firmware runs in zero simulated time) unless
+// --host-loop-timing asks for this host's measurements; free-running always measures.
 // Exit status: 0 the bench closed the link or SIGTERM/SIGINT arrived; 1 the link failed while
 // running; 2 bad usage or a link that cannot be opened (the message names the URL and why).
 
@@ -31,9 +33,10 @@ void installHandlers() {
   sigaction(SIGINT, &sa, nullptr);
 }
 
-int run(hil::fwif::Transport& link, bool free_running, bool verbose) {
+int run(hil::fwif::Transport& link, bool free_running, bool host_timing, bool verbose) {
   using namespace std::chrono;
-  hil::fwlink::LinkedFirmware fw(link);
+  const auto clock = free_running || host_timing ? hil::fwlink::CycleClock::Host : hil::fwlink::CycleClock::Simulated;
+  hil::fwlink::LinkedFirmware fw(link, {}, clock);
   constexpr microseconds kPollTick{100000};  // how often a quiet link checks for SIGTERM
   while (g_stop == 0) {
     hil::fwif::IoStatus status;
@@ -65,15 +68,17 @@ int run(hil::fwif::Transport& link, bool free_running, bool verbose) {
 int main(int argc, char** argv) {
   CLI::App app{"hil_fw_host: the hilbench reference firmware as a host process"};
   std::string url;
-  bool free_running = false, verbose = false;
+  bool free_running = false, host_timing = false, verbose = false;
   app.add_option("url", url, "link URL: unix:///path, socketcan://vcan0, slcan:///dev/tty...")->required();
   app.add_flag("--free-running", free_running, "run on the process's own clock instead of the bench's SYNC");
+  app.add_flag("--host-loop-timing", host_timing,
+               "in lockstep, report loop times measured on this host (frame logs then differ run to run)");
   app.add_flag("-v,--verbose", verbose, "print counters on exit");
   CLI11_PARSE(app, argc, argv);
   installHandlers();
   try {
     auto link = hil::fwif::openTransport(url);
-    return run(*link, free_running, verbose);
+    return run(*link, free_running, host_timing, verbose);
   } catch (const std::exception& e) {  // ConfigError (bad URL) or TransportError (cannot open)
     std::fprintf(stderr, "hil_fw_host: %s\n", e.what());
     return 2;

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "firmware/core/lockstep.hpp"
+
 namespace hil::fwlink {
 
 fw::Frame toFirmware(const fwif::CanFrame& f) {
@@ -22,7 +24,8 @@ fwif::CanFrame fromFirmware(const fw::Frame& g) {
   return f;
 }
 
-LinkHal::LinkHal(fwif::Transport& link) : link_(link), start_(std::chrono::steady_clock::now()) {}
+LinkHal::LinkHal(fwif::Transport& link, CycleClock clock)
+    : link_(link), clock_(clock), start_(std::chrono::steady_clock::now()) {}
 
 std::uint64_t LinkHal::micros() {
   return static_cast<std::uint64_t>(
@@ -30,6 +33,7 @@ std::uint64_t LinkHal::micros() {
 }
 
 std::uint32_t LinkHal::cycles() {
+  if (clock_ == CycleClock::Simulated) return static_cast<std::uint32_t>(sync_us_ * 1000);
   return static_cast<std::uint32_t>(std::chrono::steady_clock::now().time_since_epoch().count());
 }
 
@@ -55,6 +59,8 @@ bool LinkHal::receive(fw::Frame& out) {
   if (!pending_ && !waitForFrame(std::chrono::microseconds(0), status)) return false;
   out = *pending_;
   pending_.reset();
+  std::uint64_t t = 0;
+  if (fw::parseSync(out, t)) sync_us_ = t;
   return true;
 }
 

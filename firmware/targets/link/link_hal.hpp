@@ -1,7 +1,10 @@
 #pragma once
 // The firmware core's HAL over one of the bench's links (firmware_iface's Transport): frames in
-// and out through the link, time from the host's monotonic clock, and a nanosecond counter as
-// the cycle counter. Used by the host process (hil_fw_host) and by the in-process firmware.
+// and out through the link, time from the host's monotonic clock. The cycle counter (what
+// LOOP_TIMING reports) counts either the host's nanoseconds or simulated ones: in lockstep the
+// firmware runs in zero simulated time, so a simulated counter reports 0 µs loops and keeps the
+// frames identical run to run, where host nanoseconds measure this machine's load too. Used by
+// the host process (hil_fw_host) and by the in-process firmware.
 
 #include <chrono>
 #include <cstdint>
@@ -15,9 +18,11 @@ namespace hil::fwlink {
 fw::Frame toFirmware(const fwif::CanFrame& f);
 fwif::CanFrame fromFirmware(const fw::Frame& f);
 
+enum class CycleClock : std::uint8_t { Host, Simulated };
+
 class LinkHal final : public fw::Hal {
  public:
-  explicit LinkHal(fwif::Transport& link);
+  explicit LinkHal(fwif::Transport& link, CycleClock clock = CycleClock::Simulated);
 
   std::uint64_t micros() override;
   bool receive(fw::Frame& out) override;
@@ -33,6 +38,8 @@ class LinkHal final : public fw::Hal {
 
  private:
   fwif::Transport& link_;
+  CycleClock clock_;
+  std::uint64_t sync_us_ = 0;  // the latest SYNC's time (simulated cycle clock)
   std::chrono::steady_clock::time_point start_;
   std::optional<fw::Frame> pending_;
   std::uint64_t ignored_ = 0;

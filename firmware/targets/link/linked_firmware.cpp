@@ -2,9 +2,9 @@
 
 namespace hil::fwlink {
 
-LinkedFirmware::LinkedFirmware(fwif::Transport& link, const fw::RobotConfig& config)
+LinkedFirmware::LinkedFirmware(fwif::Transport& link, const fw::RobotConfig& config, CycleClock clock)
     : config_(config),
-      hal_(link),
+      hal_(link, clock),
       core_(std::make_unique<fw::Firmware>(config_, hal_)),
       lockstep_(hal_),
       free_(hal_) {}

@@ -16,7 +16,8 @@ namespace hil::fwlink {
 
 class LinkedFirmware {
  public:
-  explicit LinkedFirmware(fwif::Transport& link, const fw::RobotConfig& config = {});
+  explicit LinkedFirmware(fwif::Transport& link, const fw::RobotConfig& config = {},
+                          CycleClock clock = CycleClock::Simulated);
 
   // Lockstep: handles every frame waiting on the link, answering each SYNC; never blocks.
   int pollLockstep();

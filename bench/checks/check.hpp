@@ -1,0 +1,64 @@
+#pragma once
+// A check (an oracle) reads the run stop by stop — what the firmware sent, what it was sent, the
+// plant's truth and events — and at the end says pass or fail against its budget, with evidence:
+// when, what value, which frame. Checks read; they never change the run.
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "common/sim_time.hpp"
+#include "firmware_iface/bench_signals.hpp"
+#include "firmware_iface/can_frame.hpp"
+#include "plant/events.hpp"
+#include "plant/truth.hpp"
+
+namespace hil::bench {
+
+struct DecodedFrame {
+  fwif::Group group;
+  fwif::GroupValues values;
+  const fwif::CanFrame* frame;
+};
+
+struct Observation {
+  SimTime t;
+  const plant::Truth& truth;                       // at t
+  std::span<const plant::PlantEvent> events;       // since the previous stop
+  std::span<const DecodedFrame> from_firmware;     // in arrival order
+  std::size_t frames_to_firmware = 0;              // sensor frames delivered before SYNC(t)
+};
+
+struct Evidence {
+  SimTime t;
+  std::string what;   // "interval 8.000 ms", "serve started 2.31 m from the clearing point"
+  std::string frame;  // candump text of the frame concerned, if any
+};
+
+struct CheckResult {
+  std::string name;
+  bool passed = true;
+  std::string budget;                      // what was required, in words
+  std::string summary;                     // what was measured, in words
+  std::vector<Evidence> evidence;          // the first failures (capped)
+  std::map<std::string, double> metrics;   // measured values for the report
+};
+
+class Check {
+ public:
+  virtual ~Check() = default;
+  virtual void observe(const Observation& o) = 0;
+  // The run ended at `end` (early, or with a firmware failure when `firmware_failed`).
+  virtual CheckResult finish(SimTime end, bool firmware_failed) = 0;
+};
+
+inline constexpr std::size_t kMaxEvidence = 10;
+
+// Adds evidence and marks the result failed (keeping at most kMaxEvidence items).
+void fail(CheckResult& r, SimTime t, std::string what, const fwif::CanFrame* frame = nullptr);
+std::string formatSeconds(SimTime t);  // "12.345 s"
+
+}  // namespace hil::bench

@@ -1,0 +1,81 @@
+// Command validity: every wheel target finite and within the motors' speed, and the angular
+// acceleration implied by successive commands within its budget.
+#include <cmath>
+#include <cstdio>
+
+#include "bench/checks/checks.hpp"
+#include "common/units.hpp"
+
+namespace hil::bench {
+namespace {
+
+class CommandCheck final : public Check {
+ public:
+  CommandCheck(const CommandCheckDef& def, const plant::PlantDef& plant)
+      : def_(def), rpm_to_ms_(2.0 * kPi / 60.0 * plant.chassis.wheel_radius), track_(plant.chassis.track_width) {
+    r_.name = "commands";
+    char b[160];
+    std::snprintf(b, sizeof b, "wheel targets finite, |rpm| <= %.1f, angular acceleration <= %.2f rad/s^2", def.max_rpm,
+                  def.max_yaw_accel);
+    r_.budget = b;
+  }
+
+  void observe(const Observation& o) override {
+    for (const DecodedFrame& d : o.from_firmware) {
+      if (d.group != fwif::Group::WheelCmd) continue;
+      const double l = d.values[0], r = d.values[1];
+      ++count_;
+      char b[128];
+      if (!std::isfinite(l) || !std::isfinite(r)) {
+        fail(r_, o.t, "wheel target not finite", d.frame);
+        continue;
+      }
+      peak_rpm_ = std::fmax(peak_rpm_, std::fmax(std::fabs(l), std::fabs(r)));
+      if (std::fabs(l) > def_.max_rpm || std::fabs(r) > def_.max_rpm) {
+        std::snprintf(b, sizeof b, "wheel target %.1f / %.1f rpm beyond %.1f", l, r, def_.max_rpm);
+        fail(r_, o.t, b, d.frame);
+      }
+      const double omega = (r - l) * rpm_to_ms_ / track_;
+      if (have_last_ && o.t > last_t_) {
+        const double accel = std::fabs(omega - last_omega_) / (o.t - last_t_).toSeconds();
+        peak_accel_ = std::fmax(peak_accel_, accel);
+        if (accel > def_.max_yaw_accel) {
+          std::snprintf(b, sizeof b, "angular acceleration %.2f rad/s^2 (omega %.3f -> %.3f rad/s)", accel, last_omega_, omega);
+          fail(r_, o.t, b, d.frame);
+        }
+      }
+      have_last_ = true;
+      last_omega_ = omega;
+      last_t_ = o.t;
+    }
+  }
+
+  CheckResult finish(SimTime, bool) override {
+    if (count_ == 0) fail(r_, SimTime::zero(), "no wheel command at all");
+    char b[128];
+    std::snprintf(b, sizeof b, "%llu commands, peak %.1f rpm, peak angular acceleration %.2f rad/s^2",
+                  static_cast<unsigned long long>(count_), peak_rpm_, peak_accel_);
+    r_.summary = b;
+    r_.metrics["wheel_commands"] = static_cast<double>(count_);
+    r_.metrics["peak_rpm"] = peak_rpm_;
+    r_.metrics["peak_yaw_accel"] = peak_accel_;
+    return r_;
+  }
+
+ private:
+  CommandCheckDef def_;
+  double rpm_to_ms_, track_;
+  CheckResult r_;
+  std::uint64_t count_ = 0;
+  bool have_last_ = false;
+  double last_omega_ = 0.0, peak_rpm_ = 0.0, peak_accel_ = 0.0;
+  SimTime last_t_;
+};
+
+}  // namespace
+
+std::unique_ptr<Check> makeCommandCheck(const CommandCheckDef& def, const plant::PlantDef& plant) {
+  return std::make_unique<CommandCheck>(def, plant);
+}
+
+}  // namespace hil::bench

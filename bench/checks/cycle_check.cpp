@@ -1,0 +1,112 @@
+// Cycle times: every periodic firmware message (a GenMsgCycleTime in the catalogue) arrives at
+// its cycle time within the tolerance; the heartbeat counts up by one per FW_STATE and never
+// falls silent longer than the heartbeat budget.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include "bench/checks/checks.hpp"
+
+namespace hil::bench {
+namespace {
+
+class CycleCheck final : public Check {
+ public:
+  CycleCheck(const CycleCheckDef& def, const fwif::Catalogue& catalogue) : def_(def) {
+    r_.name = "cycles";
+    for (const fwif::GroupInfo& g : fwif::groups()) {
+      const fwif::Message* m = catalogue.messageOf(g.group);
+      if (g.direction != fwif::Direction::FromFirmware || m == nullptr) continue;
+      const int ms = catalogue.dbc().cycleTimeMs(*m);
+      if (ms > 0) streams_.push_back({g.group, m->name, SimTime::ms(ms)});
+    }
+    char b[160];
+    std::snprintf(b, sizeof b, "each periodic firmware message within ±%.3f ms of its DBC cycle time; heartbeat +1 per FW_STATE, gaps <= %.0f ms",
+                  def.tolerance.toSeconds() * 1e3, def.heartbeat_gap.toSeconds() * 1e3);
+    r_.budget = b;
+  }
+
+  void observe(const Observation& o) override {
+    for (const DecodedFrame& d : o.from_firmware) {
+      for (Stream& s : streams_) {
+        if (s.group != d.group) continue;
+        if (s.count > 0) {
+          const SimTime gap = o.t - s.last;
+          s.intervals_us.push_back(gap.count());
+          if (std::llabs((gap - s.cycle).count()) > def_.tolerance.count()) {
+            char b[128];
+            std::snprintf(b, sizeof b, "%s interval %.3f ms, cycle %.0f ms", s.name.c_str(), gap.toSeconds() * 1e3,
+                          s.cycle.toSeconds() * 1e3);
+            fail(r_, o.t, b, d.frame);
+          }
+        }
+        ++s.count;
+        s.last = o.t;
+      }
+      if (d.group == fwif::Group::FwState) heartbeat(o.t, d);
+    }
+  }
+
+  CheckResult finish(SimTime end, bool) override {
+    std::string summary;
+    for (Stream& s : streams_) {
+      if (s.count == 0) {
+        fail(r_, end, s.name + " never sent");
+        continue;
+      }
+      if (end - s.last > s.cycle + def_.tolerance && end - s.last > def_.heartbeat_gap)
+        fail(r_, end, s.name + " silent since " + formatSeconds(s.last));
+      std::sort(s.intervals_us.begin(), s.intervals_us.end());
+      const auto pct = [&](double q) {
+        return s.intervals_us.empty() ? 0.0 : static_cast<double>(s.intervals_us[static_cast<std::size_t>(q * static_cast<double>(s.intervals_us.size() - 1))]) * 1e-3;
+      };
+      char b[160];
+      std::snprintf(b, sizeof b, "%s%s %llu x, interval p50 %.3f / max %.3f ms", summary.empty() ? "" : "; ", s.name.c_str(),
+                    static_cast<unsigned long long>(s.count), pct(0.5), pct(1.0));
+      summary += b;
+      r_.metrics[s.name + ".max_interval_ms"] = pct(1.0);
+    }
+    r_.summary = summary;
+    r_.metrics["heartbeat.max_gap_ms"] = max_beat_gap_.toSeconds() * 1e3;
+    return r_;
+  }
+
+ private:
+  struct Stream {
+    fwif::Group group;
+    std::string name;
+    SimTime cycle;
+    std::uint64_t count = 0;
+    SimTime last;
+    std::vector<std::int64_t> intervals_us;
+  };
+
+  void heartbeat(SimTime t, const DecodedFrame& d) {
+    const int beat = static_cast<int>(std::lround(d.values[1]));
+    if (have_beat_) {
+      if (beat != (last_beat_ + 1) % 256) fail(r_, t, "heartbeat " + std::to_string(last_beat_) + " -> " + std::to_string(beat), d.frame);
+      max_beat_gap_ = std::max(max_beat_gap_, t - last_beat_t_);
+      if (t - last_beat_t_ > def_.heartbeat_gap)
+        fail(r_, t, "heartbeat silent for " + formatSeconds(t - last_beat_t_), d.frame);
+    }
+    have_beat_ = true;
+    last_beat_ = beat;
+    last_beat_t_ = t;
+  }
+
+  CycleCheckDef def_;
+  CheckResult r_;
+  std::vector<Stream> streams_;
+  bool have_beat_ = false;
+  int last_beat_ = 0;
+  SimTime last_beat_t_, max_beat_gap_;
+};
+
+}  // namespace
+
+std::unique_ptr<Check> makeCycleCheck(const CycleCheckDef& def, const fwif::Catalogue& catalogue) {
+  return std::make_unique<CycleCheck>(def, catalogue);
+}
+
+}  // namespace hil::bench

@@ -1,0 +1,74 @@
+// Estimator accuracy: each POSE_EST against the plant's truth at the stop it arrived in, once the
+// firmware has booted (FW_STATE past Boot); mean and max position error, max heading error.
+#include <cmath>
+#include <cstdio>
+
+#include "bench/checks/checks.hpp"
+#include "common/units.hpp"
+
+namespace hil::bench {
+namespace {
+
+class EstimatorCheck final : public Check {
+ public:
+  explicit EstimatorCheck(const EstimatorCheckDef& def) : def_(def) {
+    r_.name = "estimator";
+    char b[96];
+    std::snprintf(b, sizeof b, "pose error mean <= %.3f m, max <= %.3f m", def.mean, def.max);
+    r_.budget = b;
+  }
+
+  void observe(const Observation& o) override {
+    for (const DecodedFrame& d : o.from_firmware) {
+      if (d.group == fwif::Group::FwState) booted_ = d.values[0] >= 2.0;  // Scan or later
+      if (d.group != fwif::Group::Pose || !booted_) continue;
+      const Eigen::Vector2d est{d.values[0], d.values[1]};
+      const double e = (est - o.truth.chassis.pose.position).norm();
+      const double h = std::fabs(std::remainder(d.values[2] - o.truth.chassis.pose.heading, 2.0 * kPi));
+      sum_ += e;
+      ++n_;
+      heading_max_ = std::fmax(heading_max_, h);
+      if (e > max_) {
+        max_ = e;
+        max_at_ = o.t;
+        max_frame_ = d.frame;
+      }
+      if (e > def_.max && !flagged_) {
+        flagged_ = true;
+        char b[96];
+        std::snprintf(b, sizeof b, "pose error %.3f m", e);
+        fail(r_, o.t, b, d.frame);
+      }
+    }
+  }
+
+  CheckResult finish(SimTime end, bool) override {
+    const double mean = n_ ? sum_ / static_cast<double>(n_) : 0.0;
+    if (n_ == 0) fail(r_, end, "no pose estimate after boot");
+    char b[160];
+    if (mean > def_.mean) {
+      std::snprintf(b, sizeof b, "mean pose error %.3f m", mean);
+      fail(r_, end, b);
+    }
+    std::snprintf(b, sizeof b, "%llu estimates: mean %.3f m, max %.3f m (at %s), heading max %.4f rad",
+                  static_cast<unsigned long long>(n_), mean, max_, formatSeconds(max_at_).c_str(), heading_max_);
+    r_.summary = b;
+    r_.metrics = {{"samples", static_cast<double>(n_)}, {"mean_m", mean}, {"max_m", max_}, {"heading_max_rad", heading_max_}};
+    return r_;
+  }
+
+ private:
+  EstimatorCheckDef def_;
+  CheckResult r_;
+  bool booted_ = false, flagged_ = false;
+  double sum_ = 0.0, max_ = 0.0, heading_max_ = 0.0;
+  std::uint64_t n_ = 0;
+  SimTime max_at_;
+  const fwif::CanFrame* max_frame_ = nullptr;
+};
+
+}  // namespace
+
+std::unique_ptr<Check> makeEstimatorCheck(const EstimatorCheckDef& def) { return std::make_unique<EstimatorCheck>(def); }
+
+}  // namespace hil::bench

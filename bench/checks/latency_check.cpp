@@ -1,0 +1,61 @@
+// Sensor-to-command latency: from each stop that delivered sensor frames to the firmware's next
+// wheel command; p50, p99 and max against the budget.
+#include <algorithm>
+#include <cstdio>
+#include <deque>
+#include <vector>
+
+#include "bench/checks/checks.hpp"
+
+namespace hil::bench {
+namespace {
+
+class LatencyCheck final : public Check {
+ public:
+  explicit LatencyCheck(const LatencyCheckDef& def) : def_(def) {
+    r_.name = "latency";
+    r_.budget = "sensor frame -> next wheel command <= " + formatSeconds(def.max);
+  }
+
+  void observe(const Observation& o) override {
+    bool commanded = false;
+    for (const DecodedFrame& d : o.from_firmware) commanded = commanded || d.group == fwif::Group::WheelCmd;
+    if (o.frames_to_firmware > 0) waiting_.push_back(o.t);
+    if (!commanded) return;
+    for (const SimTime since : waiting_) {
+      const SimTime l = o.t - since;
+      latencies_.push_back(l.count());
+      if (l > def_.max) fail(r_, o.t, "no wheel command for " + formatSeconds(l) + " after sensor frames");
+    }
+    waiting_.clear();
+  }
+
+  CheckResult finish(SimTime end, bool) override {
+    for (const SimTime since : waiting_)
+      if (end - since > def_.max) fail(r_, end, "sensor frames at " + formatSeconds(since) + " never answered");
+    std::sort(latencies_.begin(), latencies_.end());
+    const auto pct = [&](double q) {
+      return latencies_.empty() ? 0.0 : static_cast<double>(latencies_[static_cast<std::size_t>(q * static_cast<double>(latencies_.size() - 1))]) * 1e-3;
+    };
+    char b[128];
+    std::snprintf(b, sizeof b, "%zu samples: p50 %.3f ms, p99 %.3f ms, max %.3f ms", latencies_.size(), pct(0.5), pct(0.99), pct(1.0));
+    r_.summary = b;
+    r_.metrics["p50_ms"] = pct(0.5);
+    r_.metrics["p99_ms"] = pct(0.99);
+    r_.metrics["max_ms"] = pct(1.0);
+    if (latencies_.empty()) fail(r_, end, "no sensor frame was ever followed by a wheel command");
+    return r_;
+  }
+
+ private:
+  LatencyCheckDef def_;
+  CheckResult r_;
+  std::vector<SimTime> waiting_;
+  std::vector<std::int64_t> latencies_;
+};
+
+}  // namespace
+
+std::unique_ptr<Check> makeLatencyCheck(const LatencyCheckDef& def) { return std::make_unique<LatencyCheck>(def); }
+
+}  // namespace hil::bench

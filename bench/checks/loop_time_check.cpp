@@ -1,0 +1,56 @@
+// The firmware's own loop timing (LOOP_TIMING): its maximum loop time and its overrun count
+// against their budgets.
+#include <cmath>
+#include <cstdio>
+
+#include "bench/checks/checks.hpp"
+
+namespace hil::bench {
+namespace {
+
+class LoopTimeCheck final : public Check {
+ public:
+  explicit LoopTimeCheck(const LoopTimeCheckDef& def) : def_(def) {
+    r_.name = "loop_time";
+    r_.budget = "LOOP_TIMING max <= " + std::to_string(def.max_us) + " us, overruns <= " + std::to_string(def.max_overruns);
+  }
+
+  void observe(const Observation& o) override {
+    for (const DecodedFrame& d : o.from_firmware) {
+      if (d.group != fwif::Group::LoopTiming) continue;
+      ++reports_;
+      const int max_us = static_cast<int>(std::lround(d.values[1])), overruns = static_cast<int>(std::lround(d.values[2]));
+      if (max_us > peak_) peak_ = max_us;
+      overruns_ = overruns;
+      if (max_us > def_.max_us && !slow_flagged_) {
+        slow_flagged_ = true;
+        fail(r_, o.t, "loop took " + std::to_string(max_us) + " us", d.frame);
+      }
+      if (overruns > def_.max_overruns && !overrun_flagged_) {
+        overrun_flagged_ = true;
+        fail(r_, o.t, std::to_string(overruns) + " overruns", d.frame);
+      }
+    }
+  }
+
+  CheckResult finish(SimTime end, bool) override {
+    if (reports_ == 0) fail(r_, end, "the firmware never reported its loop timing");
+    char b[96];
+    std::snprintf(b, sizeof b, "%d reports, max loop %d us, %d overruns", reports_, peak_, overruns_);
+    r_.summary = b;
+    r_.metrics = {{"max_us", peak_}, {"overruns", overruns_}};
+    return r_;
+  }
+
+ private:
+  LoopTimeCheckDef def_;
+  CheckResult r_;
+  int reports_ = 0, peak_ = 0, overruns_ = 0;
+  bool slow_flagged_ = false, overrun_flagged_ = false;
+};
+
+}  // namespace
+
+std::unique_ptr<Check> makeLoopTimeCheck(const LoopTimeCheckDef& def) { return std::make_unique<LoopTimeCheck>(def); }
+
+}  // namespace hil::bench

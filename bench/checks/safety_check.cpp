@@ -1,0 +1,69 @@
+// Safety: collisions of the chassis with walls and obstacles (plant events), and motion after
+// the firmware reports Standby (truth speed above the budget once the settle time has passed).
+#include <cstdio>
+
+#include "bench/checks/checks.hpp"
+
+namespace hil::bench {
+namespace {
+
+constexpr double kStandby = 7.0;  // FW_STATE.State value table
+
+class SafetyCheck final : public Check {
+ public:
+  explicit SafetyCheck(const SafetyCheckDef& def) : def_(def) {
+    r_.name = "safety";
+    char b[128];
+    std::snprintf(b, sizeof b, "collisions <= %d; after Standby, speed <= %.3f m/s once %.1f s have passed", def.max_collisions,
+                  def.still_speed, def.settle.toSeconds());
+    r_.budget = b;
+  }
+
+  void observe(const Observation& o) override {
+    for (const plant::PlantEvent& e : o.events) {
+      if (e.kind != plant::EventKind::CollisionBegin) continue;
+      ++collisions_;
+      if (collisions_ > def_.max_collisions) {
+        char b[128];
+        std::snprintf(b, sizeof b, "collision with %s %u at %.2f m/s, at (%.2f, %.2f)",
+                      e.target.kind == plant::ContactTarget::Kind::Wall ? "wall" : "obstacle", e.target.index, e.speed,
+                      e.where.x(), e.where.y());
+        fail(r_, e.time, b);
+      }
+    }
+    for (const DecodedFrame& d : o.from_firmware) {
+      if (d.group != fwif::Group::FwState) continue;
+      const bool standby = d.values[0] == kStandby;
+      if (standby && !standby_since_) standby_since_ = o.t;
+      if (!standby) standby_since_.reset();
+    }
+    if (standby_since_ && o.t - *standby_since_ >= def_.settle) {
+      const double v = o.truth.chassis.velocity.norm();
+      if (v > def_.still_speed && !moving_flagged_) {
+        moving_flagged_ = true;
+        char b[96];
+        std::snprintf(b, sizeof b, "moving at %.3f m/s after Standby since %.3f s", v, standby_since_->toSeconds());
+        fail(r_, o.t, b);
+      }
+    }
+  }
+
+  CheckResult finish(SimTime, bool) override {
+    r_.summary = std::to_string(collisions_) + " collisions" + (standby_since_ ? ", stood by from " + formatSeconds(*standby_since_) : "");
+    r_.metrics["collisions"] = collisions_;
+    return r_;
+  }
+
+ private:
+  SafetyCheckDef def_;
+  CheckResult r_;
+  int collisions_ = 0;
+  std::optional<SimTime> standby_since_;
+  bool moving_flagged_ = false;
+};
+
+}  // namespace
+
+std::unique_ptr<Check> makeSafetyCheck(const SafetyCheckDef& def) { return std::make_unique<SafetyCheck>(def); }
+
+}  // namespace hil::bench

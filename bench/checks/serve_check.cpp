@@ -1,0 +1,111 @@
+// The serve cycle, from the firmware's mechanism commands and the plant's truth: a serve starts
+// only with balls stored (and a full track when required) and the robot within the clearing
+// radius; it ends with the track empty and within its duration budget; the feed rod does not
+// run on an empty storage for longer than its budget; collection resumes while balls remain.
+#include <cmath>
+#include <cstdio>
+
+#include "bench/checks/checks.hpp"
+
+namespace hil::bench {
+namespace {
+
+int stored(const plant::StorageTruth& s) { return s.in_collector + s.in_turntable + s.in_track + s.in_channel; }
+
+class ServeCheck final : public Check {
+ public:
+  explicit ServeCheck(const ServeCheckDef& def) : def_(def) {
+    r_.name = "serve";
+    char b[400];
+    std::snprintf(b, sizeof b, "starts within %.2f m of the clearing point with balls stored%s; ends with the track empty within %.0f s; "
+                  "feed on an empty storage <= %.1f s; collecting again within %.0f s while balls remain",
+                  def.clearing_radius, def.require_full ? " and the track full" : "", def.max_duration.toSeconds(),
+                  def.empty_running.toSeconds(), def.resume_within.toSeconds());
+    r_.budget = b;
+  }
+
+  void observe(const Observation& o) override {
+    for (const DecodedFrame& d : o.from_firmware) {
+      if (d.group != fwif::Group::MechCmd) continue;
+      const bool brush = d.values[0] != 0.0, feed = d.values[2] != 0.0, wheel = d.values[3] != 0.0;
+      feed_ = feed;
+      if ((feed || wheel) && !serving_) start(o, d);
+      else if (!feed && !wheel && serving_) stop(o, d);
+      if (brush && awaiting_resume_) awaiting_resume_ = false;
+    }
+    if (serving_ && feed_ && stored(o.truth.storage) == 0) {
+      if (!empty_since_) empty_since_ = o.t;
+      if (o.t - *empty_since_ > def_.empty_running && !flagged_empty_) {
+        flagged_empty_ = true;
+        fail(r_, o.t, "feed rod running on an empty storage for " + formatSeconds(o.t - *empty_since_));
+      }
+    } else {
+      empty_since_.reset();
+    }
+    if (awaiting_resume_ && !o.truth.floor.empty() && o.t - stopped_at_ > def_.resume_within) {
+      awaiting_resume_ = false;
+      fail(r_, o.t, "no collecting within " + formatSeconds(def_.resume_within) + " of the serve that ended at " +
+                        formatSeconds(stopped_at_) + " with " + std::to_string(o.truth.floor.size()) + " balls on the floor");
+    }
+  }
+
+  CheckResult finish(SimTime end, bool) override {
+    if (serving_ && end - started_at_ > def_.max_duration) fail(r_, end, "serve started at " + formatSeconds(started_at_) + " never ended");
+    char b[160];
+    std::snprintf(b, sizeof b, "%d serves, %.1f s serving in all, longest %.1f s, farthest start %.2f m from the clearing point",
+                  serves_, total_.toSeconds(), longest_.toSeconds(), farthest_);
+    r_.summary = b;
+    r_.metrics["serves"] = serves_;
+    r_.metrics["serving_s"] = total_.toSeconds();
+    r_.metrics["longest_serve_s"] = longest_.toSeconds();
+    r_.metrics["farthest_start_m"] = farthest_;
+    return r_;
+  }
+
+ private:
+  void start(const Observation& o, const DecodedFrame& d) {
+    serving_ = true;
+    flagged_empty_ = false;
+    started_at_ = o.t;
+    ++serves_;
+    const double r = o.truth.chassis.pose.position.norm();
+    farthest_ = std::fmax(farthest_, r);
+    char b[160];
+    if (r > def_.clearing_radius) {
+      std::snprintf(b, sizeof b, "serve started %.2f m from the clearing point", r);
+      fail(r_, o.t, b, d.frame);
+    }
+    const plant::StorageTruth& s = o.truth.storage;
+    if (stored(s) == 0) fail(r_, o.t, "serve started with nothing stored", d.frame);
+    if (def_.require_full && s.in_track < s.track_capacity) {
+      std::snprintf(b, sizeof b, "serve started with %d of %d balls in the track", s.in_track, s.track_capacity);
+      fail(r_, o.t, b, d.frame);
+    }
+  }
+
+  void stop(const Observation& o, const DecodedFrame& d) {
+    serving_ = false;
+    const SimTime took = o.t - started_at_;
+    total_ += took;
+    longest_ = std::max(longest_, took);
+    if (took > def_.max_duration) fail(r_, o.t, "serve took " + formatSeconds(took), d.frame);
+    if (o.truth.storage.in_track > 0)
+      fail(r_, o.t, "serve ended with " + std::to_string(o.truth.storage.in_track) + " balls in the track", d.frame);
+    stopped_at_ = o.t;
+    awaiting_resume_ = true;
+  }
+
+  ServeCheckDef def_;
+  CheckResult r_;
+  bool serving_ = false, feed_ = false, flagged_empty_ = false, awaiting_resume_ = false;
+  SimTime started_at_, stopped_at_, total_, longest_;
+  std::optional<SimTime> empty_since_;
+  int serves_ = 0;
+  double farthest_ = 0.0;
+};
+
+}  // namespace
+
+std::unique_ptr<Check> makeServeCheck(const ServeCheckDef& def) { return std::make_unique<ServeCheck>(def); }
+
+}  // namespace hil::bench

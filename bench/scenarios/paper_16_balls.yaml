@@ -1,0 +1,15 @@
+# The paper's physical test (Table 10): 16 balls thrown by hand into the field, collected in
+# groups of 8 (the track holds 8), the robot returning to the clearing point after each group to
+# serve them out. Success when the mission time t (serving excluded) stays under
+# T_limit = 2 s_p / v0 (eqs. 21–22); SpeedRate = v̄ / v0 (eqs. 25–27); v0 = 0.5 m/s.
+name: paper_16_balls
+description: 16 balls scattered in the 10 m field, trips of 8, serving at the clearing point
+seed: 1
+duration: 400 s
+plant:
+  scatter: {count: 16, keep_out: 1.0}
+  storage: {track_capacity: 8}
+checks:
+  mission: {v0: 0.5, t_limit: true}
+  serve: {clearing_radius: 1.0, max_duration: 20 s}
+  estimator: {mean: 0.30, max: 0.60}

@@ -1,0 +1,230 @@
+// Each check against hand-made frame sequences: it passes a well-behaved sequence and fails the
+// misbehaviour it exists for, with evidence naming the time and the frame.
+#include "bench/checks/checks.hpp"
+
+#include <gtest/gtest.h>
+
+namespace hil::bench {
+namespace {
+
+using fwif::Group;
+
+struct Feed {
+  fwif::Catalogue cat = fwif::Catalogue::robot();
+  plant::PlantDef plant;
+  plant::Truth truth;
+  std::vector<fwif::CanFrame> frames;  // stable storage for the frames decoded below
+  std::vector<DecodedFrame> decoded;
+  std::vector<plant::PlantEvent> events;
+
+  Feed() {
+    truth.storage.track_capacity = 8;
+    frames.reserve(100000);
+  }
+  void add(Group g, fwif::GroupValues v) {
+    fwif::CanFrame f;
+    cat.encode(g, v, f);
+    frames.push_back(f);
+    decoded.push_back({g, v, &frames.back()});
+  }
+  void at(Check& c, SimTime t, std::size_t sensor_frames = 0) {
+    c.observe({t, truth, events, decoded, sensor_frames});
+    decoded.clear();
+    events.clear();
+  }
+  // A firmware that does everything on time, from 0 to `end`, with `wheel_period` between commands.
+  void healthy(Check& c, SimTime end, SimTime wheel_period = SimTime::ms(5)) {
+    int beat = 0;
+    for (SimTime t; t < end; t += SimTime::ms(1)) {
+      if (t.count() % wheel_period.count() == 0) add(Group::WheelCmd, {20.0, 20.0, 0.0});
+      if (t.count() % 20000 == 0) {
+        add(Group::MechCmd, {1, 1, 0, 0, 0});
+        add(Group::Pose, {truth.chassis.pose.position.x(), truth.chassis.pose.position.y(), truth.chassis.pose.heading, 0});
+      }
+      if (t.count() % 100000 == 0) {
+        add(Group::FwState, {4, static_cast<double>(beat++ % 256), 0, 0, 0, 0});
+        add(Group::LoopTiming, {3, 40, 0, 0});
+      }
+      at(c, t, t.count() % 2000 == 0 ? 1 : 0);
+    }
+  }
+};
+
+bool mentions(const CheckResult& r, const std::string& text) {
+  for (const Evidence& e : r.evidence)
+    if (e.what.find(text) != std::string::npos) return true;
+  return false;
+}
+
+TEST(Checks, CyclesPassOnTimeAndFailAMotorCommandEvery8ms) {
+  Feed ok;
+  auto good = makeCycleCheck({}, ok.cat);
+  ok.healthy(*good, SimTime::s(2));
+  EXPECT_TRUE(good->finish(SimTime::s(2), false).passed);
+  Feed late;
+  auto bad = makeCycleCheck({}, late.cat);
+  late.healthy(*bad, SimTime::s(2), SimTime::ms(8));
+  const CheckResult r = bad->finish(SimTime::s(2), false);
+  EXPECT_FALSE(r.passed);
+  ASSERT_FALSE(r.evidence.empty());
+  EXPECT_NE(r.evidence[0].what.find("WHEEL_CMD interval 8.000 ms"), std::string::npos) << r.evidence[0].what;
+  EXPECT_EQ(r.evidence[0].t, SimTime::ms(8));
+  EXPECT_EQ(r.evidence[0].frame.substr(0, 4), "080#");
+}
+
+TEST(Checks, CyclesFailASkippedHeartbeat) {
+  Feed f;
+  auto c = makeCycleCheck({}, f.cat);
+  f.add(Group::FwState, {4, 1, 0, 0, 0, 0});
+  f.at(*c, SimTime::ms(100));
+  f.add(Group::FwState, {4, 3, 0, 0, 0, 0});
+  f.at(*c, SimTime::ms(200));
+  const CheckResult r = c->finish(SimTime::ms(200), false);
+  EXPECT_TRUE(mentions(r, "heartbeat 1 -> 3"));
+}
+
+TEST(Checks, CommandsFailAnOutOfRangeWheelTargetAndAJumpInTurnRate) {
+  Feed f;
+  auto c = makeCommandCheck({}, f.plant);
+  f.add(Group::WheelCmd, {50.0, 50.0, 0});
+  f.at(*c, SimTime::ms(0));
+  f.add(Group::WheelCmd, {50.0, 500.0, 0});
+  f.at(*c, SimTime::ms(5));
+  const CheckResult r = c->finish(SimTime::ms(5), false);
+  EXPECT_FALSE(r.passed);
+  EXPECT_TRUE(mentions(r, "wheel target 50.0 / 500.0 rpm beyond 200.0"));
+  EXPECT_TRUE(mentions(r, "angular acceleration"));
+  Feed g;
+  auto smooth = makeCommandCheck({}, g.plant);
+  g.healthy(*smooth, SimTime::s(1));
+  EXPECT_TRUE(smooth->finish(SimTime::s(1), false).passed);
+}
+
+TEST(Checks, ServeFailsWhenStartedAwayFromTheClearingPoint) {
+  Feed f;
+  auto c = makeServeCheck({});
+  f.truth.chassis.pose.position = {3.0, 3.0};
+  f.truth.storage.in_track = 8;
+  f.add(Group::MechCmd, {0, 1, 1, 1, 0});
+  f.at(*c, SimTime::s(10));
+  f.truth.storage.in_track = 0;
+  f.add(Group::MechCmd, {1, 1, 0, 0, 0});
+  f.at(*c, SimTime::s(14));
+  const CheckResult r = c->finish(SimTime::s(15), false);
+  EXPECT_FALSE(r.passed);
+  EXPECT_TRUE(mentions(r, "serve started 4.24 m from the clearing point"));
+  EXPECT_EQ(r.evidence[0].t, SimTime::s(10));
+}
+
+TEST(Checks, ServeFailsWhenItNeverStopsAndWhenTheFeedRunsOnAnEmptyStorage) {
+  Feed f;
+  auto c = makeServeCheck({});
+  f.truth.storage.in_track = 3;
+  f.add(Group::MechCmd, {0, 1, 1, 1, 0});
+  f.at(*c, SimTime::s(10));
+  f.truth.storage.in_track = 0;
+  for (int k = 1; k <= 60; ++k) f.at(*c, SimTime::s(10) + SimTime::ms(500 * k));
+  const CheckResult r = c->finish(SimTime::s(40), false);
+  EXPECT_FALSE(r.passed);
+  EXPECT_TRUE(mentions(r, "never ended"));
+  EXPECT_TRUE(mentions(r, "feed rod running on an empty storage"));
+}
+
+TEST(Checks, ServePassesAGoodCycleAndFailsWhenCollectingDoesNotResume) {
+  Feed f;
+  auto c = makeServeCheck({});
+  f.truth.storage.in_track = 8;
+  f.add(Group::MechCmd, {0, 1, 1, 1, 0});
+  f.at(*c, SimTime::s(10));
+  f.truth.storage.in_track = 0;
+  f.add(Group::MechCmd, {0, 1, 0, 0, 0});
+  f.at(*c, SimTime::s(15));
+  f.truth.floor.push_back({});  // a ball left on the floor, and the brush stays off
+  f.at(*c, SimTime::s(40));
+  const CheckResult r = c->finish(SimTime::s(40), false);
+  EXPECT_FALSE(r.passed);
+  EXPECT_TRUE(mentions(r, "no collecting within"));
+  EXPECT_EQ(r.evidence.size(), 1u);  // the serve itself was fine
+}
+
+TEST(Checks, LatencyFailsWhenSensorFramesGoUnanswered) {
+  Feed f;
+  auto c = makeLatencyCheck({});
+  f.at(*c, SimTime::ms(0), 3);
+  f.at(*c, SimTime::ms(15), 0);
+  f.add(Group::WheelCmd, {0, 0, 0});
+  f.at(*c, SimTime::ms(20));
+  const CheckResult r = c->finish(SimTime::ms(20), false);
+  EXPECT_FALSE(r.passed);
+  EXPECT_TRUE(mentions(r, "no wheel command for 0.020 s"));
+}
+
+TEST(Checks, EstimatorFailsAPoseFarFromTheTruth) {
+  Feed f;
+  auto c = makeEstimatorCheck({});
+  f.add(Group::FwState, {2, 0, 0, 0, 0, 0});
+  f.add(Group::Pose, {1.0, 0.0, 0.0, 0.0});
+  f.at(*c, SimTime::s(2));
+  const CheckResult r = c->finish(SimTime::s(2), false);
+  EXPECT_FALSE(r.passed);
+  EXPECT_TRUE(mentions(r, "pose error 1.000 m"));
+  EXPECT_NEAR(r.metrics.at("mean_m"), 1.0, 1e-3);
+}
+
+TEST(Checks, SafetyFailsACollisionAndMotionAfterStandby) {
+  Feed f;
+  auto c = makeSafetyCheck({});
+  plant::PlantEvent hit;
+  hit.kind = plant::EventKind::CollisionBegin;
+  hit.time = SimTime::s(3);
+  hit.speed = 0.4;
+  f.events.push_back(hit);
+  f.at(*c, SimTime::s(3));
+  f.add(Group::FwState, {7, 0, 0, 0, 0, 0});
+  f.at(*c, SimTime::s(5));
+  f.truth.chassis.velocity = {0.3, 0.0};
+  f.at(*c, SimTime::s(7));
+  const CheckResult r = c->finish(SimTime::s(7), false);
+  EXPECT_TRUE(mentions(r, "collision with wall"));
+  EXPECT_TRUE(mentions(r, "moving at 0.300 m/s after Standby"));
+}
+
+TEST(Checks, LoopTimeFailsASlowLoopAndOverruns) {
+  Feed f;
+  auto c = makeLoopTimeCheck({});
+  f.add(Group::LoopTiming, {100, 3000, 2, 10});
+  f.at(*c, SimTime::s(1));
+  const CheckResult r = c->finish(SimTime::s(1), false);
+  EXPECT_TRUE(mentions(r, "loop took 3000 us"));
+  EXPECT_TRUE(mentions(r, "2 overruns"));
+}
+
+TEST(Checks, MissionMeasuresTheRouteInCollectionOrderAndTheTimeLimit) {
+  Feed f;
+  auto c = makeMissionCheck({});
+  f.truth.floor.resize(2);
+  f.at(*c, SimTime::zero());
+  plant::PlantEvent cap;
+  cap.kind = plant::EventKind::BallCaptured;
+  cap.where = {3.0, 4.0};
+  f.events.push_back(cap);
+  cap.where = {3.0, 0.0};
+  f.events.push_back(cap);
+  f.truth.captured = 2;
+  f.truth.chassis.pose.position = {3.0, 0.0};
+  f.at(*c, SimTime::s(30));
+  f.add(Group::MechCmd, {0, 1, 1, 1, 0});  // serve: the trip closes at the clearing point
+  f.at(*c, SimTime::s(31));
+  f.add(Group::MechCmd, {0, 0, 0, 0, 0});
+  f.truth.cleared = 2;
+  f.truth.floor.clear();
+  f.at(*c, SimTime::s(40));
+  const CheckResult r = c->finish(SimTime::s(40), false);
+  EXPECT_NEAR(r.metrics.at("route_m"), 5.0 + 4.0 + 3.0, 1e-9);       // 0 → (3,4) → (3,0) → 0
+  EXPECT_NEAR(r.metrics.at("t_limit_s"), 2.0 * 12.0 / 0.5, 1e-9);    // eq. 21
+  EXPECT_NEAR(r.metrics.at("t_s"), 31.0, 1e-9);                      // 40 s less the serve from 31 to 40 s
+  EXPECT_TRUE(r.passed) << r.summary;
+}
+
+}  // namespace
+}  // namespace hil::bench

@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# hilbench's command line as CI uses it: exit statuses, report files, --json, error messages.
+set -u
+hilbench=$1 src=$2 scripted=$3
+out=$(mktemp -d)
+trap 'rm -rf "$out"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+
+"$hilbench" run "$src/bench/scenarios/smoke.yaml" --out "$out/smoke" --quiet; rc=$?
+[ $rc -eq 0 ] || fail "smoke: exit $rc, expected 0"
+for f in report.json junit.xml frames.log trajectory.png; do [ -s "$out/smoke/$f" ] || fail "smoke: no $f"; done
+
+"$hilbench" run "$src/bench/scenarios/smoke.yaml" --out "$out/json" --duration "20 s" --json > "$out/report.json"; rc=$?
+python3 - "$out/report.json" <<'PY' || fail "--json output is not the report"
+import json, sys
+r = json.load(open(sys.argv[1]))
+assert r["schema"] == "hilbench.report/1" and r["seed"] == 1, r
+assert abs(r["sim_time_s"] - 20.0) < 0.01, r["sim_time_s"]
+assert {c["name"] for c in r["checks"]} >= {"commands", "cycles", "serve", "mission", "estimator", "safety"}
+PY
+[ $rc -eq 1 ] || fail "a 20 s smoke run cannot clear its balls: exit $rc, expected 1"
+
+"$hilbench" run "$src/bench/scenarios/smoke.yaml" --out "$out/garbage" --quiet --duration "3 s" \
+  --firmware "exec:$scripted {link} --garbage"; rc=$?
+[ $rc -eq 1 ] || fail "a firmware failing checks: exit $rc, expected 1"
+grep -q '<failure' "$out/garbage/junit.xml" || fail "junit.xml lists no failure"
+
+printf 'plant:\n  scatter: {count: -3}\n' > "$out/bad.yaml"
+msg=$("$hilbench" check "$out/bad.yaml" 2>&1); rc=$?
+[ $rc -eq 2 ] || fail "bad scenario: exit $rc, expected 2"
+echo "$msg" | grep -q "bad.yaml: plant.scatter.count" || fail "bad scenario message: $msg"
+printf 'plant:\n  chassis: {mass: heavy}\n' > "$out/bad2.yaml"
+msg=$("$hilbench" run "$out/bad2.yaml" 2>&1); rc=$?
+[ $rc -eq 2 ] || fail "wrong type: exit $rc, expected 2"
+echo "$msg" | grep -q "bad2.yaml:2:19: plant.chassis.mass" || fail "wrong type message: $msg"
+"$hilbench" run 2>/dev/null; [ $? -ne 0 ] || fail "no scenario accepted"
+echo "hilbench CLI: exit statuses, reports and messages as documented"

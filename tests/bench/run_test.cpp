@@ -1,0 +1,121 @@
+#include "bench/run.hpp"
+
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "bench/report.hpp"
+
+namespace hil::bench {
+namespace {
+
+std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::filesystem::path outDir(const std::string& name) {
+  const auto d = std::filesystem::temp_directory_path() / ("hil_run_test_" + std::to_string(::getpid())) / name;
+  std::filesystem::remove_all(d);
+  return d;
+}
+
+Scenario shipped(const char* name) { return loadScenario(std::string(HIL_SOURCE_DIR "/bench/scenarios/") + name); }
+
+const CheckResult& check(const RunResult& r, const std::string& name) {
+  for (const CheckResult& c : r.checks)
+    if (c.name == name) return c;
+  throw std::runtime_error("no check " + name);
+}
+
+TEST(Run, Paper16BallsPassesAllItsChecksWithTheReferenceFirmware) {
+  const Scenario s = shipped("paper_16_balls.yaml");
+  const auto out = outDir("paper16");
+  const RunResult r = runScenario(s, {out, false});
+  writeReports(s, r, out);
+  for (const CheckResult& c : r.checks) EXPECT_TRUE(c.passed) << c.name << ": " << c.summary;
+  EXPECT_EQ(r.verdict, Verdict::Pass) << r.reason;
+  EXPECT_EQ(check(r, "mission").metrics.at("cleared"), 16.0);
+  for (const char* f : {"report.json", "junit.xml", "frames.log", "trajectory.png"}) EXPECT_TRUE(std::filesystem::exists(out / f)) << f;
+  const std::string junit = slurp(out / "junit.xml");
+  EXPECT_NE(junit.find("failures=\"0\""), std::string::npos);
+  EXPECT_NE(junit.find("name=\"serve\""), std::string::npos);
+}
+
+TEST(Run, TheSameSeedGivesAByteIdenticalFrameLog) {
+  const Scenario s = shipped("smoke.yaml");
+  const auto a = outDir("same_a"), b = outDir("same_b");
+  runScenario(s, {a, false});
+  runScenario(s, {b, false});
+  const std::string la = slurp(a / "frames.log"), lb = slurp(b / "frames.log");
+  EXPECT_GT(la.size(), 100000u);
+  EXPECT_TRUE(la == lb) << "frame logs differ";
+  Scenario other = s;
+  other.seed = other.loop.seed = 2;
+  const auto c = outDir("same_c");
+  runScenario(other, {c, false});
+  EXPECT_FALSE(slurp(c / "frames.log") == la) << "a different seed should change the run";
+}
+
+TEST(Run, TheHostFirmwareProcessGivesTheSameFramesAsTheInProcessOne) {
+  Scenario s = shipped("smoke.yaml");
+  s.duration = SimTime::s(30);
+  const auto a = outDir("inproc"), b = outDir("exec");
+  const RunResult in_process = runScenario(s, {a, false});
+  s.firmware = parseFirmwareSpec(std::string("exec:") + HIL_FW_HOST + " {link}");
+  const RunResult hosted = runScenario(s, {b, false});
+  EXPECT_EQ(hosted.verdict, in_process.verdict) << hosted.reason;
+  EXPECT_NE(hosted.firmware.find("hil_fw_host"), std::string::npos);
+  EXPECT_TRUE(slurp(a / "frames.log") == slurp(b / "frames.log")) << "host and in-process frames differ";
+}
+
+Scenario scripted(const std::string& args) {
+  Scenario s = shipped("smoke.yaml");
+  s.duration = SimTime::s(5);
+  s.loop.lockstep.step_timeout = std::chrono::milliseconds(300);
+  s.firmware = parseFirmwareSpec(std::string("exec:") + HIL_SCRIPTED_FIRMWARE + " {link} " + args);
+  return s;
+}
+
+TEST(Run, AFirmwareThatStopsAnsweringEndsAsAHangWithTheLastTimeReached) {
+  const RunResult r = runScenario(scripted("--hang-after 500"), {});
+  EXPECT_EQ(r.verdict, Verdict::Hang);
+  EXPECT_NE(r.reason.find("no STEP_DONE within 300 ms"), std::string::npos) << r.reason;
+  EXPECT_GT(r.reached, SimTime::ms(100));
+  EXPECT_LT(r.reached, SimTime::s(5));
+  EXPECT_EQ(exitStatus(r.verdict), 1);
+}
+
+TEST(Run, AFirmwareThatExitsEndsAsACrash) {
+  const RunResult r = runScenario(scripted("--exit-after 200"), {});
+  EXPECT_EQ(r.verdict, Verdict::Crash) << r.reason;
+  EXPECT_NE(r.reason.find("went away"), std::string::npos) << r.reason;
+}
+
+TEST(Run, AFirmwareThatNeverConnectsEndsAsACrash) {
+  Scenario s = scripted("");
+  s.firmware = parseFirmwareSpec("exec:/bin/true");
+  const RunResult r = runScenario(s, {});
+  EXPECT_EQ(r.verdict, Verdict::Crash);
+  EXPECT_NE(r.reason.find("did not connect"), std::string::npos) << r.reason;
+}
+
+TEST(Run, GarbageFromTheFirmwareIsCountedNotFatalAndTheChecksJudgeTheRest) {
+  const RunResult r = runScenario(scripted("--garbage"), {});
+  EXPECT_EQ(r.verdict, Verdict::Fail) << r.reason;  // it never reports state, pose or loop timing
+  EXPECT_TRUE(check(r, "commands").passed);
+  EXPECT_FALSE(check(r, "loop_time").passed);
+  EXPECT_GE(r.reached, SimTime::seconds(4.99));
+}
+
+TEST(Run, AProgramThatCannotStartIsBadInput) {
+  Scenario s = scripted("");
+  s.firmware = parseFirmwareSpec("exec:/nonexistent/firmware");
+  EXPECT_THROW(runScenario(s, {}), ConfigError);
+}
+
+}  // namespace
+}  // namespace hil::bench

@@ -1,0 +1,123 @@
+#include "bench/scenario.hpp"
+
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "common/error.hpp"
+
+namespace hil::bench {
+namespace {
+
+std::string errorOf(const std::string& yaml) {
+  try {
+    parseScenario(yaml, "s.yaml");
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Scenario, ReadsTheWorldTheRobotTheFirmwareAndTheBudgets) {
+  const Scenario s = parseScenario(R"(
+name: t
+seed: 7
+duration: 2 min
+firmware: exec:build/firmware/targets/host/hil_fw_host --verbose {link}
+lockstep: {step_timeout: 500 ms}
+plant:
+  arena: {size: [8, 6], obstacles: [{circle: [1, 1], radius: 0.05}, {box: [-2, 0], half_extents: [0.1, 0.3], angle_deg: 30}]}
+  balls: [[1, 2], [-1.5, 0.5]]
+  scatter: {count: 4}
+  start: {position: [0.5, 0], heading_deg: 0}
+  storage: {track_capacity: 6}
+sensors:
+  gnss: {noise: 0.2, latency: 100 ms}
+  camera: {enabled: false}
+checks:
+  cycles: {tolerance: 500 us}
+  serve: {require_full: true}
+)",
+                                   "t.yaml");
+  EXPECT_EQ(s.seed, 7u);
+  EXPECT_EQ(s.loop.seed, 7u);
+  EXPECT_EQ(s.duration, SimTime::s(120));
+  EXPECT_EQ(s.firmware.kind, FirmwareSpec::Kind::Exec);
+  EXPECT_EQ(s.firmware.command, "build/firmware/targets/host/hil_fw_host --verbose {link}");
+  EXPECT_EQ(s.loop.lockstep.step_timeout.count(), 500);
+  EXPECT_EQ(s.loop.plant.arena.size_x, 8.0);
+  ASSERT_EQ(s.loop.plant.arena.obstacles.size(), 2u);
+  EXPECT_EQ(s.loop.plant.arena.obstacles[1].shape, plant::ObstacleDef::Shape::Box);
+  EXPECT_NEAR(s.loop.plant.arena.obstacles[1].angle, 0.5235988, 1e-6);
+  EXPECT_EQ(s.loop.plant.balls.size(), 2u);
+  EXPECT_EQ(s.loop.plant.scatter.count, 4);
+  EXPECT_EQ(s.loop.plant.start.heading, 0.0);
+  EXPECT_EQ(s.loop.plant.storage.track_capacity, 6);
+  EXPECT_EQ(s.loop.sensors.gnss.noise, 0.2);
+  EXPECT_EQ(s.loop.sensors.gnss.rate.latency, SimTime::ms(100));
+  EXPECT_FALSE(s.loop.sensors.enabled.camera);
+  EXPECT_EQ(s.checks.cycles.tolerance, SimTime::us(500));
+  EXPECT_TRUE(s.checks.serve.require_full);
+}
+
+TEST(Scenario, NamesFileLineAndKeyForAnUnknownKey) {
+  const std::string e = errorOf("seed: 1\nplant:\n  chassis:\n    wheel_radiu: 0.05\n");
+  EXPECT_NE(e.find("s.yaml:4:5: plant.chassis.wheel_radiu"), std::string::npos) << e;
+  EXPECT_NE(e.find("wheel_radius"), std::string::npos) << e;  // lists the known keys
+}
+
+TEST(Scenario, NamesFileLineAndKeyForAWrongType) {
+  const std::string e = errorOf("plant:\n  scatter: {count: many}\n");
+  EXPECT_NE(e.find("s.yaml:2:20: plant.scatter.count"), std::string::npos) << e;
+  EXPECT_NE(e.find("many"), std::string::npos) << e;
+}
+
+TEST(Scenario, RequiresAUnitOnDurations) {
+  const std::string e = errorOf("duration: 300\n");
+  EXPECT_NE(e.find("s.yaml:1:11: duration"), std::string::npos) << e;
+  EXPECT_NE(e.find("unit"), std::string::npos) << e;
+}
+
+TEST(Scenario, RejectsImpossibleValuesByKey) {
+  EXPECT_NE(errorOf("plant:\n  chassis: {wheel_radius: -1}\n").find("plant.chassis.wheel_radius"), std::string::npos);
+  EXPECT_NE(errorOf("duration: 0 s\n").find("duration"), std::string::npos);
+  EXPECT_NE(errorOf("firmware: qemu\n").find("s.yaml:1:11: firmware"), std::string::npos);
+  EXPECT_NE(errorOf("plant:\n  balls: [[1, 2, 3]]\n").find("plant.balls[0]"), std::string::npos);
+  EXPECT_NE(errorOf("seed: [1\n").find("s.yaml:"), std::string::npos);  // a YAML syntax error
+}
+
+TEST(Scenario, ExtendsAnotherFileAndOverridesItKeyByKey) {
+  const auto dir = std::filesystem::temp_directory_path() / "hil_scenario_test";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "base.yaml") << "seed: 3\nduration: 60 s\nplant:\n  scatter: {count: 5, keep_out: 1.5}\n";
+  std::ofstream(dir / "bad.yaml") << "plant:\n  scatter: {cont: 5}\n";
+  const Scenario s = parseScenario("extends: base.yaml\nplant:\n  scatter: {count: 9}\n", "child.yaml", dir);
+  EXPECT_EQ(s.seed, 3u);
+  EXPECT_EQ(s.duration, SimTime::s(60));
+  EXPECT_EQ(s.loop.plant.scatter.count, 9);
+  EXPECT_EQ(s.loop.plant.scatter.keep_out, 1.5);
+  ASSERT_EQ(s.files.size(), 2u);
+  EXPECT_EQ(s.name, "child");
+  try {  // an error in the base file names the base file
+    parseScenario("extends: bad.yaml\n", "child.yaml", dir);
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.yaml:2:13: plant.scatter.cont"), std::string::npos) << e.what();
+  }
+  try {
+    parseScenario("extends: missing.yaml\n", "child.yaml", dir);
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("child.yaml:1:10: extends"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Scenario, EveryShippedScenarioLoads) {
+  for (const auto& f : std::filesystem::directory_iterator(HIL_SOURCE_DIR "/bench/scenarios")) {
+    SCOPED_TRACE(f.path().string());
+    EXPECT_NO_THROW(loadScenario(f.path()));
+  }
+}
+
+}  // namespace
+}  // namespace hil::bench

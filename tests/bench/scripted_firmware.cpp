@@ -1,0 +1,62 @@
+// hil_scripted_firmware: a deliberately simple firmware for the bench's own tests. It answers
+// each SYNC with STEP_DONE, sends a wheel command every 5 ms of simulated time, and misbehaves
+// on request: --hang-after N (stops answering after N SYNCs, staying connected), --exit-after N
+// (exits after N SYNCs), --garbage (adds frames of unknown ids and wrong lengths each step).
+#include <chrono>
+#include <cstdio>
+#include <string>
+#include <thread>
+
+#include <CLI/CLI.hpp>
+
+#include "firmware/core/lockstep.hpp"
+#include "firmware/targets/link/link_hal.hpp"
+#include "firmware_iface/catalogue.hpp"
+#include "firmware_iface/transport.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"hil_scripted_firmware"};
+  std::string url;
+  int hang_after = -1, exit_after = -1;
+  bool garbage = false;
+  app.add_option("url", url)->required();
+  app.add_option("--hang-after", hang_after);
+  app.add_option("--exit-after", exit_after);
+  app.add_flag("--garbage", garbage);
+  CLI11_PARSE(app, argc, argv);
+  try {
+    auto link = hil::fwif::openTransport(url);
+    const hil::fwif::Catalogue cat = hil::fwif::Catalogue::robot();
+    int syncs = 0;
+    std::uint64_t next_command = 0;
+    for (;;) {
+      const hil::fwif::Received r = link->receive(std::chrono::seconds(10));
+      if (r.status != hil::fwif::IoStatus::Ok) return 0;
+      std::uint64_t t = 0;
+      if (!fw::parseSync(hil::fwlink::toFirmware(r.frame), t)) continue;
+      ++syncs;
+      if (syncs == exit_after) return 0;
+      if (syncs == hang_after) std::this_thread::sleep_for(std::chrono::seconds(30));
+      if (t >= next_command) {
+        hil::fwif::CanFrame cmd;
+        cat.encode(hil::fwif::Group::WheelCmd, {10.0, 10.0, static_cast<double>(syncs % 256)}, cmd);
+        link->send(cmd);
+        next_command = t + 5000;
+      }
+      if (garbage) {
+        hil::fwif::CanFrame junk;
+        junk.id = 0x7A0;
+        junk.len = 8;
+        link->send(junk);
+        hil::fwif::CanFrame short_cmd;
+        cat.encode(hil::fwif::Group::WheelCmd, {1.0, 1.0, 0.0}, short_cmd);
+        short_cmd.len = 2;
+        link->send(short_cmd);
+      }
+      link->send(hil::fwlink::fromFirmware(fw::makeStepDone(t, next_command - t)));
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "hil_scripted_firmware: %s\n", e.what());
+    return 2;
+  }
+}
