@@ -24,6 +24,6 @@ hil_add_module(bench
     sensor_frames.cpp
     trajectory_picture.cpp
     yaml_reader.cpp
-  PUBLIC_DEPS hil::sensors hil::firmware_iface yaml-cpp
+  PUBLIC_DEPS hil::sensors hil::firmware_iface hil::fault_injection yaml-cpp
   PRIVATE_DEPS hil::firmware_link nlohmann_json::nlohmann_json opencv_core opencv_imgproc opencv_imgcodecs)
 target_include_directories(hil_bench SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

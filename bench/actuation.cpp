@@ -3,7 +3,7 @@
 namespace hil::bench {
 
 void applyFirmwareFrames(std::span<const fwif::CanFrame> frames, const fwif::Catalogue& catalogue, SimTime t,
-                         plant::Plant& plant, FirmwareView& view) {
+                         plant::Plant& plant, FirmwareView& view, const faults::FaultInjector& faults) {
   for (const fwif::CanFrame& f : frames) {
     fwif::Group g;
     fwif::GroupValues v;
@@ -18,11 +18,11 @@ void applyFirmwareFrames(std::span<const fwif::CanFrame> frames, const fwif::Cat
     }
     switch (g) {
       case fwif::Group::WheelCmd:
-        plant.commandWheels({v[0], v[1]}, t);
+        plant.commandWheels(faults.wheels({v[0], v[1]}), t);
         ++view.wheel_commands;
         break;
       case fwif::Group::MechCmd:
-        plant.commandMechanisms({v[0] != 0.0, v[1] != 0.0, v[2] != 0.0, v[3] != 0.0});
+        plant.commandMechanisms(faults.mechanisms({v[0] != 0.0, v[1] != 0.0, v[2] != 0.0, v[3] != 0.0}));
         ++view.mech_commands;
         break;
       case fwif::Group::FwState: view.state = v; break;

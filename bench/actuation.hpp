@@ -9,6 +9,7 @@
 #include <span>
 
 #include "common/sim_time.hpp"
+#include "fault_injection/injector.hpp"
 #include "firmware_iface/catalogue.hpp"
 #include "plant/plant.hpp"
 
@@ -20,7 +21,8 @@ struct FirmwareView {  // the latest of each firmware report
 };
 
 // Decodes `frames` and applies the commands among them to `plant` at time t.
+// Actuator faults in `faults` change the commands as the plant obeys them.
 void applyFirmwareFrames(std::span<const fwif::CanFrame> frames, const fwif::Catalogue& catalogue, SimTime t,
-                         plant::Plant& plant, FirmwareView& view);
+                         plant::Plant& plant, FirmwareView& view, const faults::FaultInjector& faults);
 
 }  // namespace hil::bench

@@ -20,9 +20,13 @@ ClosedLoop::ClosedLoop(const ClosedLoopDef& def, const fwif::Catalogue& catalogu
       plant_(def.plant, def.seed),
       sensors_(def.sensors, def.plant, def.seed),
       lockstep_(link, catalogue, def.lockstep),
+      faults_(def.faults, def.seed),
       in_process_(in_process),
       log_(log),
-      step_(def.step) {}
+      step_(def.step) {
+  for (std::size_t i = 0; i < def.faults.size(); ++i) def.faults[i].validate("faults[" + std::to_string(i) + "]");
+  catalogue.encode(fwif::Group::Control, {3.0, 0.0}, reset_frame_);  // Command 3 = Reset
+}
 
 LoopEnd ClosedLoop::runUntil(SimTime end) {
   bool stopped = false;
@@ -50,10 +54,14 @@ LoopEnd ClosedLoop::next(SimTime end, bool& stopped) {
 void ClosedLoop::stepPlant() {
   plant_.step(plant_.now(), step_);
   events_.insert(events_.end(), plant_.events().begin(), plant_.events().end());
-  for (const sensors::SensorSample& s : sensors_.update(plant_.truth())) appendFrames(s, catalogue_, inputs_);
+  faults_.advance(plant_.now(), plant_.truth(), plant_.events());
+  samples_.clear();
+  faults_.sensors(sensors_.update(plant_.truth()), plant_.now(), samples_);
+  for (const sensors::SensorSample& s : samples_) appendFrames(s, catalogue_, inputs_);
 }
 
 LoopEnd ClosedLoop::exchange(SimTime t) {
+  faults_.toFirmware(inputs_, t, reset_frame_);
   if (log_ != nullptr)
     for (const fwif::CanFrame& f : inputs_) log_->write(t, wallNs(), fwif::Direction::ToFirmware, f);
   fwif::StepOutcome out;
@@ -66,6 +74,7 @@ LoopEnd ClosedLoop::exchange(SimTime t) {
   stop_.to_firmware.swap(inputs_);
   inputs_.clear();
   stop_.from_firmware = std::move(out.from_firmware);
+  faults_.fromFirmware(stop_.from_firmware, t);
   stop_.events = std::span<const plant::PlantEvent>(events_).subspan(events_reported_);
   events_reported_ = events_.size();
   switch (out.status) {
@@ -76,7 +85,7 @@ LoopEnd ClosedLoop::exchange(SimTime t) {
   }
   if (log_ != nullptr)
     for (const fwif::CanFrame& f : stop_.from_firmware) log_->write(t, wallNs(), fwif::Direction::FromFirmware, f);
-  applyFirmwareFrames(stop_.from_firmware, catalogue_, t, plant_, view_);
+  applyFirmwareFrames(stop_.from_firmware, catalogue_, t, plant_, view_, faults_);
   wakeup_ = out.next_wakeup;
   return LoopEnd::Reached;
 }

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "bench/actuation.hpp"
+#include "fault_injection/injector.hpp"
 #include "common/sim_time.hpp"
 #include "firmware_iface/catalogue.hpp"
 #include "firmware_iface/frame_log.hpp"
@@ -28,6 +29,7 @@ namespace hil::bench {
 struct ClosedLoopDef {
   plant::PlantDef plant;
   sensors::SensorSuiteDef sensors;
+  std::vector<faults::FaultDef> faults;  // applied where samples and frames are produced
   std::uint64_t seed = 1;
   SimTime step = plant::kDefaultStep;
   fwif::LockstepOptions lockstep;
@@ -67,6 +69,7 @@ class ClosedLoop {
   const plant::Plant& plant() const { return plant_; }
   const FirmwareView& firmware() const { return view_; }
   const std::vector<plant::PlantEvent>& events() const { return events_; }  // every plant event so far
+  const faults::FaultInjector& faults() const { return faults_; }
   SimTime lastReached() const { return lockstep_.lastReached(); }
   std::uint64_t stops() const { return lockstep_.exchanges(); }
 
@@ -78,6 +81,9 @@ class ClosedLoop {
   plant::Plant plant_;
   sensors::SensorSuite sensors_;
   fwif::LockstepBench lockstep_;
+  faults::FaultInjector faults_;
+  fwif::CanFrame reset_frame_;              // BENCH_CONTROL Reset, for firmware-reset faults
+  std::vector<sensors::SensorSample> samples_;  // this step's samples after the faults
   fwlink::LinkedFirmware* in_process_;
   fwif::FrameLog* log_;
   SimTime step_;

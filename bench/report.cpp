@@ -67,6 +67,11 @@ std::string reportJson(const Scenario& s, const RunResult& r) {
     checks.push_back({{"name", c.name}, {"passed", c.passed}, {"budget", c.budget}, {"summary", c.summary}, {"evidence", e}, {"metrics", m}});
   }
   j["checks"] = checks;
+  nlohmann::ordered_json faults = nlohmann::ordered_json::array();
+  for (const faults::AppliedWindow& w : r.fault_windows)
+    faults.push_back({{"fault", w.fault}, {"opened_s", w.opened.toSeconds()},
+                      {"closed_s", w.closed == SimTime::max() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(w.closed.toSeconds())}});
+  j["faults"] = faults;
   j["metrics"] = metrics;
   return j.dump(2) + "\n";
 }
@@ -113,6 +118,8 @@ std::string verdictTable(const Scenario& s, const RunResult& r) {
     t << b << c.summary << "\n";
     for (const Evidence& e : c.evidence) t << "              " << formatSeconds(e.t) << ": " << e.what << (e.frame.empty() ? "" : "  [" + e.frame + "]") << "\n";
   }
+  for (const faults::AppliedWindow& w : r.fault_windows)
+    t << "  fault " << w.fault << " from " << formatSeconds(w.opened) << (w.closed == SimTime::max() ? " to the end" : " to " + formatSeconds(w.closed)) << "\n";
   t << "verdict: " << toString(r.verdict) << " — " << r.reason << "\n";
   return t.str();
 }

@@ -170,6 +170,7 @@ RunResult runScenario(const Scenario& s, const RunOptions& opt) {
   SimTime standby_since = SimTime::max();  // max: not standing by
   SimTime next_sample;
   bool serving = false;
+  std::size_t windows_seen = 0;
   Progress progress{opt.progress};
   LoopEnd end = LoopEnd::Reached;
   while (loop.plant().now() < s.duration) {
@@ -192,6 +193,10 @@ RunResult runScenario(const Scenario& s, const RunOptions& opt) {
     const Observation o{stop.t, loop.plant().truth(), stop.events, decoded, stop.to_firmware.size()};
     for (auto& c : checks) c->observe(o);
     record(r.trajectory, o, next_sample, estimate, serving);
+    while (windows_seen < loop.faults().windows().size()) {
+      r.trajectory.fault_starts.push_back(loop.plant().truth().chassis.pose.position);
+      ++windows_seen;
+    }
     progress.show(s, stop.t, loop.plant().truth());
     if (standby_since != SimTime::max() && stop.t - standby_since >= s.end_after_standby) break;
   }
@@ -221,6 +226,7 @@ RunResult runScenario(const Scenario& s, const RunOptions& opt) {
     if (r.verdict == Verdict::Pass) r.reason = "all " + std::to_string(r.checks.size()) + " checks passed";
   }
   const plant::Truth& t = loop.plant().truth();
+  r.fault_windows = loop.faults().windows();
   r.trajectory.final_position = t.chassis.pose.position;
   r.trajectory.final_heading = t.chassis.pose.heading;
   if (log) log->flush();

@@ -11,6 +11,7 @@
 
 #include "bench/checks/check.hpp"
 #include "bench/scenario.hpp"
+#include "fault_injection/injector.hpp"
 
 namespace hil::bench {
 
@@ -27,7 +28,7 @@ int exitStatus(Verdict v);  // 0 pass, 1 fail/hang/crash, 3 error
 // What the trajectory picture draws.
 struct Trajectory {
   std::vector<Eigen::Vector2d> truth, estimate;  // m, sampled every 100 ms
-  std::vector<Eigen::Vector2d> balls_at_start, captures, serve_starts;
+  std::vector<Eigen::Vector2d> balls_at_start, captures, serve_starts, fault_starts;
   Eigen::Vector2d final_position{0.0, 0.0};
   double final_heading = 0.0;
 };
@@ -42,6 +43,7 @@ struct RunResult {
   std::string firmware;              // what ran, in words
   std::uint64_t firmware_hash = 0;   // FNV-1a of the firmware's executable (the bench's own, in-process)
   Trajectory trajectory;
+  std::vector<faults::AppliedWindow> fault_windows;  // every fault window that opened
 };
 
 struct RunOptions {

@@ -202,6 +202,64 @@ void readChecks(const YamlMap& m, ChecksDef& c) {
   lt.read("max_overruns", c.loop_time.max_overruns);
 }
 
+void readFaults(const YamlMap& root, std::vector<faults::FaultDef>& out) {
+  if (!root.has("faults")) return;
+  out.clear();
+  for (const YamlMap& m : root.maps("faults")) {
+    m.allow({"name", "target", "mode", "at", "for", "every", "rate_per_s", "on", "nth", "magnitude", "probability", "delay",
+             "period", "keep_every", "frame_id"});
+    faults::FaultDef f;
+    std::string target, mode, on;
+    m.read("target", target);
+    m.read("mode", mode);
+    const auto t = faults::targetNamed(target);
+    if (!t) m.fail("target", "unknown fault target '" + target + "' (camera, gnss, encoders, imu, start_laser, end_laser, "
+                             "to_firmware, from_firmware, left_wheel, right_wheel, collector, serve, firmware)");
+    const auto md = faults::modeNamed(mode);
+    if (!md) m.fail("mode", "unknown fault mode '" + mode + "'");
+    f.target = *t;
+    f.mode = *md;
+    if (!faults::supports(f.target, f.mode)) m.fail("mode", "'" + mode + "' is not a fault of '" + target + "'");
+    m.read("name", f.name);
+    m.read("at", f.schedule.at);
+    m.read("for", f.schedule.duration);
+    if (m.has("every")) {
+      f.schedule.kind = faults::ScheduleDef::Kind::Periodic;
+      m.read("every", f.schedule.period);
+    }
+    if (m.has("rate_per_s")) {
+      f.schedule.kind = faults::ScheduleDef::Kind::Random;
+      m.read("rate_per_s", f.schedule.rate_per_s);
+    }
+    if (m.has("on")) {
+      f.schedule.kind = faults::ScheduleDef::Kind::OnEvent;
+      m.read("on", on);
+      if (on == "serve_start") f.schedule.event = faults::ScheduleDef::Event::ServeStart;
+      else if (on == "ball_captured") f.schedule.event = faults::ScheduleDef::Event::BallCaptured;
+      else if (on == "trip_start") f.schedule.event = faults::ScheduleDef::Event::TripStart;
+      else m.fail("on", "expected serve_start, ball_captured or trip_start");
+      m.read("nth", f.schedule.nth);
+    }
+    m.read("magnitude", f.magnitude);
+    m.read("probability", f.probability);
+    m.read("delay", f.delay);
+    m.read("period", f.period);
+    m.read("keep_every", f.keep_every);
+    if (m.has("frame_id")) {
+      int id = 0;
+      m.read("frame_id", id);
+      if (id < 0 || id > 0x1FFFFFFF) m.fail("frame_id", "must be a CAN identifier");
+      f.frame_id = static_cast<std::uint32_t>(id);
+    }
+    try {
+      f.validate(m.path("").substr(0, m.path("").size() - 1));
+    } catch (const ConfigError& e) {
+      throw ConfigError(m.file() + ": " + e.key(), std::string(e.what()).substr(e.key().size() + 2));
+    }
+    out.push_back(f);
+  }
+}
+
 std::string readText(const std::filesystem::path& path) {
   std::ifstream in(path);
   if (!in) throw ConfigError(path.string(), "cannot read the scenario file");
@@ -222,7 +280,7 @@ void readInto(Scenario& s, const std::string& text, const std::string& file, con
   if (depth > 8) throw ConfigError(file + ": extends", "more than 8 levels of 'extends' (a cycle?)");
   const YamlMap root(parseYaml(text, file), "", std::make_shared<const std::string>(file));
   root.allow({"name", "description", "extends", "seed", "duration", "end_after_standby", "firmware", "link", "lockstep",
-              "plant", "sensors", "checks"});
+              "plant", "sensors", "checks", "faults"});
   if (root.has("extends")) {
     std::string base;
     root.read("extends", base);
@@ -261,6 +319,7 @@ void readInto(Scenario& s, const std::string& text, const std::string& file, con
   readPlant(root.child("plant"), s.loop.plant);
   readSensors(root.child("sensors"), s.loop.sensors);
   readChecks(root.child("checks"), s.checks);
+  readFaults(root, s.loop.faults);
 }
 
 }  // namespace

@@ -24,7 +24,7 @@ struct Canvas {
 };
 
 const cv::Scalar kWall(60, 60, 60), kBin(230, 230, 200), kBall(150, 150, 150), kTruth(200, 90, 20),
-    kEstimate(0, 140, 255), kCapture(40, 160, 40), kServe(30, 30, 220), kText(40, 40, 40);
+    kEstimate(0, 140, 255), kCapture(40, 160, 40), kServe(30, 30, 220), kFault(180, 40, 160), kText(40, 40, 40);
 
 void path(Canvas& c, const std::vector<Eigen::Vector2d>& pts, const cv::Scalar& colour) {
   std::vector<cv::Point> p;
@@ -65,6 +65,7 @@ void drawTrajectory(const plant::PlantDef& plant, const Trajectory& t, const std
   path(c, t.truth, kTruth);
   for (const Eigen::Vector2d& p : t.captures) cv::drawMarker(c.img, c.px(p), kCapture, cv::MARKER_CROSS, 12, 2);
   for (const Eigen::Vector2d& p : t.serve_starts) cv::drawMarker(c.img, c.px(p), kServe, cv::MARKER_SQUARE, 14, 2);
+  for (const Eigen::Vector2d& p : t.fault_starts) cv::drawMarker(c.img, c.px(p), kFault, cv::MARKER_TRIANGLE_UP, 16, 2);
   const Eigen::Vector2d nose = t.final_position + 0.35 * Eigen::Vector2d{std::cos(t.final_heading), std::sin(t.final_heading)};
   cv::arrowedLine(c.img, c.px(t.final_position), c.px(nose), kTruth, 2, cv::LINE_AA, 0, 0.3);
   legend(c, 0, kTruth, "true path");
@@ -72,6 +73,7 @@ void drawTrajectory(const plant::PlantDef& plant, const Trajectory& t, const std
   legend(c, 2, kCapture, "ball collected");
   legend(c, 3, kServe, "serve started");
   legend(c, 4, kBall, "balls at start");
+  if (!t.fault_starts.empty()) legend(c, 5, kFault, "fault window opened");
   if (!cv::imwrite(png.string(), c.img)) throw std::runtime_error(png.string() + ": cannot write");
 }
 

@@ -66,6 +66,11 @@ hil_add_test(hil_firmware_iface_tests
   LABELS firmware_iface)
 target_compile_definitions(hil_firmware_iface_tests PRIVATE HIL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+hil_add_test(hil_fault_injection_tests
+  SOURCES fault_injection/injector_test.cpp
+  DEPS hil::fault_injection
+  LABELS fault_injection)
+
 add_test(NAME ArchitectureDependenciesPointOneWay
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/architecture_check.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(ArchitectureDependenciesPointOneWay PROPERTIES LABELS architecture)
