@@ -7,6 +7,7 @@ hil_add_module(bench
   SOURCES
     actuation.cpp
     checks/check.cpp
+    checks/check_defs.cpp
     checks/checks.cpp
     checks/command_check.cpp
     checks/cycle_check.cpp
@@ -14,6 +15,7 @@ hil_add_module(bench
     checks/latency_check.cpp
     checks/loop_time_check.cpp
     checks/mission_check.cpp
+    checks/protocol_check.cpp
     checks/safety_check.cpp
     checks/serve_check.cpp
     closed_loop.cpp

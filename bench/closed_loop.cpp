@@ -42,9 +42,8 @@ LoopEnd ClosedLoop::next(SimTime end, bool& stopped) {
     // At most one stop per plant time: a firmware asking to wake "now" again cannot spin the bench.
     if ((t >= wakeup_ || !inputs_.empty()) && t != exchanged_at_) {
       exchanged_at_ = t;
-      const LoopEnd e = exchange(t);
-      stopped = e == LoopEnd::Reached;
-      return e;
+      stopped = true;  // lastStop() holds what was exchanged, also when the firmware failed
+      return exchange(t);
     }
     stepPlant();
   }
@@ -75,6 +74,9 @@ LoopEnd ClosedLoop::exchange(SimTime t) {
   inputs_.clear();
   stop_.from_firmware = std::move(out.from_firmware);
   faults_.fromFirmware(stop_.from_firmware, t);
+  // Logged before the verdict: the last frames of a firmware that hangs or dies are its evidence.
+  if (log_ != nullptr)
+    for (const fwif::CanFrame& f : stop_.from_firmware) log_->write(t, wallNs(), fwif::Direction::FromFirmware, f);
   stop_.events = std::span<const plant::PlantEvent>(events_).subspan(events_reported_);
   events_reported_ = events_.size();
   switch (out.status) {
@@ -83,8 +85,6 @@ LoopEnd ClosedLoop::exchange(SimTime t) {
     case fwif::StepOutcome::Status::Closed: return LoopEnd::FirmwareGone;
     case fwif::StepOutcome::Status::Error: return LoopEnd::LinkError;
   }
-  if (log_ != nullptr)
-    for (const fwif::CanFrame& f : stop_.from_firmware) log_->write(t, wallNs(), fwif::Direction::FromFirmware, f);
   applyFirmwareFrames(stop_.from_firmware, catalogue_, t, plant_, view_, faults_);
   wakeup_ = out.next_wakeup;
   return LoopEnd::Reached;

@@ -62,7 +62,8 @@ class ClosedLoop {
   // Runs until simulated time `end` (or a firmware failure); may be called again to go on.
   LoopEnd runUntil(SimTime end);
   // Runs to the next stop, or to `end` when none comes first; `stopped` says which. After a
-  // stop, lastStop() describes it (valid until the next call). A failure ends the run.
+  // stop, lastStop() describes it (valid until the next call), also the stop at which the
+  // firmware failed (then with the frames it sent before). A failure ends the run.
   LoopEnd next(SimTime end, bool& stopped);
   const StopRecord& lastStop() const { return stop_; }
 

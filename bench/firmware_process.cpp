@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -25,25 +26,48 @@ ChildProcess::ChildProcess(const std::vector<std::string>& argv, std::string std
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addopen(&actions, 2, err_path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&actions, 2, 1);  // its stdout too: the bench's stdout is the report
+  posix_spawnattr_t attr;
+  posix_spawnattr_init(&attr);
+  posix_spawnattr_setpgroup(&attr, 0);  // its own process group: whatever it starts goes with it
+  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP);
   std::vector<char*> args;
   for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
-  const int rc = posix_spawnp(&pid_, args[0], &actions, nullptr, args.data(), environ);
+  const int rc = posix_spawnp(&pid_, args[0], &actions, &attr, args.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
+  posix_spawnattr_destroy(&attr);
   if (rc != 0) throw std::runtime_error("cannot start '" + argv[0] + "': " + std::strerror(rc));
 }
 
 ChildProcess::~ChildProcess() {
-  if (!reaped_) {
-    ::kill(pid_, SIGKILL);
-    ::waitpid(pid_, nullptr, 0);
+  if (!reaped_) {  // asked first, then told: SIGTERM, a second to exit cleanly, then SIGKILL
+    ::kill(-pid_, SIGTERM);
+    if (wait(std::chrono::seconds(1)) < 0) {
+      ::kill(-pid_, SIGKILL);
+      ::waitpid(pid_, nullptr, 0);
+    }
   }
+  ::kill(-pid_, SIGKILL);  // anything it left behind in its group
   if (own_err_file_) ::unlink(err_path_.c_str());
 }
 
 bool ChildProcess::running() { return !reaped_ && wait(std::chrono::milliseconds(0)) < 0; }
 
 void ChildProcess::signal(int sig) const { ::kill(pid_, sig); }
+
+std::string findProgram(const std::string& name) {
+  if (name.find('/') != std::string::npos) return name;
+  const char* path = std::getenv("PATH");
+  std::string dirs = path ? path : "/usr/bin:/bin";
+  for (std::size_t at = 0; at <= dirs.size();) {
+    const std::size_t end = std::min(dirs.find(':', at), dirs.size());
+    const std::string candidate = dirs.substr(at, end - at) + "/" + name;
+    if (::access(candidate.c_str(), X_OK) == 0) return candidate;
+    at = end + 1;
+  }
+  return name;
+}
 
 int ChildProcess::wait(std::chrono::milliseconds timeout) {
   if (reaped_) return status_;

@@ -1,7 +1,8 @@
 #pragma once
-// A firmware (or any program) as a child process: spawned with posix_spawn (no shell), its
-// stderr captured to a file, waited for with a deadline (never an unbounded wait), killed on
-// destruction so a run never leaves a firmware behind.
+// A firmware (or any program) as a child process: spawned with posix_spawn (no shell) in its own
+// process group, its stdout and stderr captured to a file, waited for with a deadline (never an
+// unbounded wait); on destruction it gets SIGTERM, then SIGKILL a second later, with its group,
+// so a run never leaves a firmware behind.
 
 #include <sys/types.h>
 
@@ -33,6 +34,9 @@ class ChildProcess {
   bool own_err_file_ = true;
   int status_ = -1;
 };
+
+// The program `name` would run as: itself when it has a '/', else the first match in PATH.
+std::string findProgram(const std::string& name);
 
 // Splits a command line at blanks; "double quotes" keep blanks inside an argument.
 std::vector<std::string> splitCommand(const std::string& line);

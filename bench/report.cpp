@@ -73,7 +73,7 @@ std::string reportJson(const Scenario& s, const RunResult& r) {
                       {"closed_s", w.closed == SimTime::max() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(w.closed.toSeconds())}});
   j["faults"] = faults;
   j["metrics"] = metrics;
-  return j.dump(2) + "\n";
+  return j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n";
 }
 
 std::string junitXml(const Scenario& s, const RunResult& r) {

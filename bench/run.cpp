@@ -86,7 +86,7 @@ void startFirmware(const Scenario& s, const RunOptions& opt, FirmwareEnd& f, Run
     throw ConfigError("firmware", e.what());
   }
   r.firmware = s.firmware.command + " over " + url;
-  r.firmware_hash = fileHash(argv[0]);
+  r.firmware_hash = fileHash(findProgram(argv[0]));
   if (f.listener) {
     for (int waited = 0; waited < 100 && !f.bench_link; ++waited) {  // 10 s for the firmware to connect
       auto accepted = f.listener->accept(100ms);
@@ -166,22 +166,26 @@ RunResult runScenario(const Scenario& s, const RunOptions& opt) {
   ClosedLoop loop(s.loop, catalogue, *f.bench_link, f.in_process.get(), log.get());
   for (const plant::FloorBall& b : loop.plant().truth().floor) r.trajectory.balls_at_start.push_back(b.position);
   std::vector<DecodedFrame> decoded;
+  std::vector<const fwif::CanFrame*> undecodable;
   std::optional<Eigen::Vector2d> estimate;
   SimTime standby_since = SimTime::max();  // max: not standing by
   SimTime next_sample;
   bool serving = false;
   std::size_t windows_seen = 0;
+  bool interrupted = false;
   Progress progress{opt.progress};
   LoopEnd end = LoopEnd::Reached;
   while (loop.plant().now() < s.duration) {
     bool stopped = false;
     end = loop.next(s.duration, stopped);
-    if (end != LoopEnd::Reached || !stopped) break;
+    if (!stopped) break;
     const StopRecord& stop = loop.lastStop();
     decoded.clear();
+    undecodable.clear();
     for (const fwif::CanFrame& frame : stop.from_firmware) {
       DecodedFrame d{fwif::Group::Sync, {}, &frame};
       if (catalogue.decode(frame, d.group, d.values) == fwif::DecodeStatus::Ok) decoded.push_back(d);
+      else undecodable.push_back(&frame);
     }
     for (const DecodedFrame& d : decoded) {
       if (d.group == fwif::Group::Pose) estimate = Eigen::Vector2d{d.values[0], d.values[1]};
@@ -190,7 +194,7 @@ RunResult runScenario(const Scenario& s, const RunOptions& opt) {
         else if (standby_since == SimTime::max()) standby_since = stop.t;
       }
     }
-    const Observation o{stop.t, loop.plant().truth(), stop.events, decoded, stop.to_firmware.size()};
+    const Observation o{stop.t, loop.plant().truth(), stop.events, decoded, stop.to_firmware.size(), undecodable};
     for (auto& c : checks) c->observe(o);
     record(r.trajectory, o, next_sample, estimate, serving);
     while (windows_seen < loop.faults().windows().size()) {
@@ -198,10 +202,15 @@ RunResult runScenario(const Scenario& s, const RunOptions& opt) {
       ++windows_seen;
     }
     progress.show(s, stop.t, loop.plant().truth());
+    if (end != LoopEnd::Reached) break;
     if (standby_since != SimTime::max() && stop.t - standby_since >= s.end_after_standby) break;
+    if (opt.interrupted != nullptr && *opt.interrupted != 0) {
+      interrupted = true;
+      break;
+    }
   }
   progress.done();
-  r.reached = loop.lastReached();
+  r.reached = std::max(loop.lastReached(), SimTime::zero());  // min(): no step completed
   r.stops = loop.stops();
   const bool failed_firmware = end != LoopEnd::Reached;
   if (end == LoopEnd::FirmwareHang) {
@@ -211,6 +220,9 @@ RunResult runScenario(const Scenario& s, const RunOptions& opt) {
   } else if (end == LoopEnd::FirmwareGone) {
     r.verdict = Verdict::Crash;
     r.reason = "the firmware went away (link closed) after " + formatSeconds(r.reached);
+  } else if (interrupted) {
+    r.verdict = Verdict::Error;
+    r.reason = "interrupted at " + formatSeconds(r.reached) + " (SIGINT/SIGTERM)";
   } else if (end == LoopEnd::LinkError) {
     r.verdict = Verdict::Error;
     r.reason = "the link failed (errno " + std::to_string(f.bench_link->stats().last_errno) + ")";
@@ -229,7 +241,10 @@ RunResult runScenario(const Scenario& s, const RunOptions& opt) {
   r.fault_windows = loop.faults().windows();
   r.trajectory.final_position = t.chassis.pose.position;
   r.trajectory.final_heading = t.chassis.pose.heading;
-  if (log) log->flush();
+  if (log && !log->flush()) {
+    r.verdict = Verdict::Error;
+    r.reason = "frames.log could not be written completely (disk full?)";
+  }
   r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return r;
 }

@@ -4,6 +4,7 @@
 // feeding every stop to the checks, ends at the scenario's duration, a while after the firmware
 // reports Standby, or at a firmware failure, and returns the verdict with its evidence.
 
+#include <csignal>
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -49,6 +50,7 @@ struct RunResult {
 struct RunOptions {
   std::filesystem::path out;   // reports and logs go here (created); empty: no files
   bool progress = false;       // a progress line on stderr
+  const volatile std::sig_atomic_t* interrupted = nullptr;  // non-zero (a signal handler's flag): end early
 };
 
 // Throws ConfigError when the scenario cannot run as given (a firmware that cannot start, a

@@ -153,7 +153,11 @@ void readSensors(const YamlMap& m, sensors::SensorSuiteDef& s) {
 }
 
 void readChecks(const YamlMap& m, ChecksDef& c) {
-  m.allow({"commands", "cycles", "latency", "serve", "mission", "estimator", "safety", "loop_time"});
+  m.allow({"commands", "cycles", "latency", "serve", "mission", "estimator", "safety", "loop_time", "protocol"});
+  const YamlMap pr = m.child("protocol");
+  pr.allow({"enabled", "max_bad_frames"});
+  pr.read("enabled", c.protocol.enabled);
+  pr.read("max_bad_frames", c.protocol.max_bad_frames);
   const YamlMap cmd = m.child("commands");
   cmd.allow({"enabled", "max_rpm", "max_yaw_accel"});
   cmd.read("enabled", c.commands.enabled);
@@ -342,14 +346,21 @@ void Scenario::validate() const {
   v.check(loop.lockstep.step_timeout.count() > 0, "lockstep.step_timeout", "must be at least 1 ms");
   v.check(firmware.link == "unix" || firmware.link.rfind("unix?", 0) == 0 || firmware.link.find("://") != std::string::npos,
           "link", "expected 'unix', 'unix?spin_us=50' or a link URL such as socketcan://vcan0");
-  v.check(checks.mission.v0 > 0.0, "checks.mission.v0", "must be > 0");
+  checks.validate("checks");
+  if (checks.safety.enabled)
+    v.check(checks.safety.settle < end_after_standby, "checks.safety.settle",
+            "must be shorter than end_after_standby, or motion after Standby is never checked");
   loop.plant.validate("plant");
   loop.sensors.validate("sensors");
 }
 
 Scenario parseScenario(std::string_view yaml, const std::string& file, const std::filesystem::path& dir) {
   Scenario s;
-  readInto(s, std::string(yaml), file, dir, 0);
+  try {
+    readInto(s, std::string(yaml), file, dir, 0);
+  } catch (const YAML::Exception& e) {  // anything yaml-cpp itself refuses, with its mark
+    throw ConfigError(file + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1), e.msg);
+  }
   try {
     s.validate();
   } catch (const ConfigError& e) {

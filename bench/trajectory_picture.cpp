@@ -10,17 +10,18 @@
 namespace hil::bench {
 namespace {
 
-constexpr int kPixelsPerMetre = 80;
+constexpr double kMaxPixelsPerMetre = 80.0;
+constexpr int kMaxSide = 1600;  // px: a 10 m field at 80 px/m; larger arenas are drawn smaller
 constexpr int kMargin = 40;
 
 struct Canvas {
   cv::Mat img;
-  double half_x, half_y;
+  double half_x, half_y, scale;  // px per m
   cv::Point px(const Eigen::Vector2d& p) const {
-    return {kMargin + static_cast<int>(std::lround((p.x() + half_x) * kPixelsPerMetre)),
-            kMargin + static_cast<int>(std::lround((half_y - p.y()) * kPixelsPerMetre))};
+    return {kMargin + static_cast<int>(std::lround((p.x() + half_x) * scale)),
+            kMargin + static_cast<int>(std::lround((half_y - p.y()) * scale))};
   }
-  int len(double metres) const { return std::max(1, static_cast<int>(std::lround(metres * kPixelsPerMetre))); }
+  int len(double metres) const { return std::max(1, static_cast<int>(std::lround(metres * scale))); }
 };
 
 const cv::Scalar kWall(60, 60, 60), kBin(230, 230, 200), kBall(150, 150, 150), kTruth(200, 90, 20),
@@ -44,6 +45,7 @@ void drawTrajectory(const plant::PlantDef& plant, const Trajectory& t, const std
   Canvas c;
   c.half_x = 0.5 * plant.arena.size_x;
   c.half_y = 0.5 * plant.arena.size_y;
+  c.scale = std::min(kMaxPixelsPerMetre, kMaxSide / std::max(plant.arena.size_x, plant.arena.size_y));
   c.img = cv::Mat(2 * kMargin + c.len(plant.arena.size_y), 2 * kMargin + c.len(plant.arena.size_x), CV_8UC3, cv::Scalar(255, 255, 255));
   cv::circle(c.img, c.px({0.0, 0.0}), c.len(plant.arena.bin_radius), kBin, cv::FILLED, cv::LINE_AA);
   cv::rectangle(c.img, c.px({-c.half_x, c.half_y}), c.px({c.half_x, -c.half_y}), kWall, 3);

@@ -35,7 +35,8 @@ void YamlMap::fail(const char* key, const std::string& why) const {
 void YamlMap::allow(std::initializer_list<const char*> known) const {
   if (!node_.IsMap()) return;
   for (const auto& kv : node_) {
-    const std::string k = kv.first.as<std::string>();
+    if (!kv.first.IsScalar()) fail(kv.first, path_.empty() ? "(key)" : path_, "keys must be plain names");
+    const std::string k = kv.first.Scalar();
     bool ok = false;
     for (const char* n : known) ok = ok || k == n;
     if (ok) continue;

@@ -7,6 +7,8 @@
 
 #include <unistd.h>
 
+#include <cctype>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
@@ -23,6 +25,17 @@
 namespace {
 
 using namespace hil::bench;
+
+volatile std::sig_atomic_t g_interrupted = 0;  // set by the signal handler only
+
+void onSignal(int) { g_interrupted = 1; }
+
+// A scenario name as a directory name: nothing that climbs out of out/.
+std::string safeName(std::string name) {
+  for (char& c : name)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-' && c != '.') c = '_';
+  return name.empty() || name == "." || name == ".." ? "scenario" : name;
+}
 
 struct RunArgs {
   std::string scenario, out, firmware, link, duration;
@@ -47,10 +60,16 @@ Scenario load(const RunArgs& a) {
 
 int run(const RunArgs& a) {
   const Scenario s = load(a);
-  const std::filesystem::path out = a.out.empty() ? std::filesystem::path("out") / s.name : std::filesystem::path(a.out);
+  const std::filesystem::path out = a.out.empty() ? std::filesystem::path("out") / safeName(s.name) : std::filesystem::path(a.out);
   RunOptions opt;
   opt.out = out;
   opt.progress = !a.quiet && !a.json && ::isatty(2);
+  opt.interrupted = &g_interrupted;
+  struct sigaction sa {};
+  sa.sa_handler = onSignal;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
   const RunResult r = runScenario(s, opt);
   writeReports(s, r, out);
   if (a.json) std::cout << reportJson(s, r);

@@ -30,6 +30,7 @@ struct Observation {
   std::span<const plant::PlantEvent> events;       // since the previous stop
   std::span<const DecodedFrame> from_firmware;     // in arrival order
   std::size_t frames_to_firmware = 0;              // sensor frames delivered before SYNC(t)
+  std::span<const fwif::CanFrame* const> undecodable;  // firmware frames the catalogue could not decode
 };
 
 struct Evidence {

@@ -62,6 +62,11 @@ struct LoopTimeCheckDef {
   int max_overruns = 0;  // LOOP_TIMING.Overruns
 };
 
+struct ProtocolCheckDef {
+  bool enabled = true;
+  int max_bad_frames = 0;  // firmware frames the catalogue cannot decode (unknown id, wrong length)
+};
+
 struct ChecksDef {
   CommandCheckDef commands;
   CycleCheckDef cycles;
@@ -71,6 +76,9 @@ struct ChecksDef {
   EstimatorCheckDef estimator;
   SafetyCheckDef safety;
   LoopTimeCheckDef loop_time;
+  ProtocolCheckDef protocol;
+
+  void validate(const std::string& at = "checks") const;  // throws ConfigError
 };
 
 }  // namespace hil::bench

@@ -13,6 +13,7 @@ std::vector<std::unique_ptr<Check>> makeChecks(const ChecksDef& def, const fwif:
   if (def.estimator.enabled) out.push_back(makeEstimatorCheck(def.estimator));
   if (def.safety.enabled) out.push_back(makeSafetyCheck(def.safety));
   if (def.loop_time.enabled) out.push_back(makeLoopTimeCheck(def.loop_time));
+  if (def.protocol.enabled) out.push_back(makeProtocolCheck(def.protocol));
   return out;
 }
 

@@ -19,6 +19,7 @@ std::unique_ptr<Check> makeMissionCheck(const MissionCheckDef& def);
 std::unique_ptr<Check> makeEstimatorCheck(const EstimatorCheckDef& def);
 std::unique_ptr<Check> makeSafetyCheck(const SafetyCheckDef& def);
 std::unique_ptr<Check> makeLoopTimeCheck(const LoopTimeCheckDef& def);
+std::unique_ptr<Check> makeProtocolCheck(const ProtocolCheckDef& def);
 
 // Every enabled check of `def`, in report order.
 std::vector<std::unique_ptr<Check>> makeChecks(const ChecksDef& def, const fwif::Catalogue& catalogue,

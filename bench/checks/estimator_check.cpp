@@ -31,7 +31,6 @@ class EstimatorCheck final : public Check {
       if (e > max_) {
         max_ = e;
         max_at_ = o.t;
-        max_frame_ = d.frame;
       }
       if (e > def_.max && !flagged_) {
         flagged_ = true;
@@ -64,7 +63,6 @@ class EstimatorCheck final : public Check {
   double sum_ = 0.0, max_ = 0.0, heading_max_ = 0.0;
   std::uint64_t n_ = 0;
   SimTime max_at_;
-  const fwif::CanFrame* max_frame_ = nullptr;
 };
 
 }  // namespace

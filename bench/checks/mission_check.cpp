@@ -3,6 +3,7 @@
 // the serves, each trip from and back to the clearing point; the mission time t from the start
 // to the last ball cleared with serving excluded; T_limit = 2 s_p / v0 and success iff t <
 // T_limit; SpeedRate = v̄ / v0 with v̄ the distance driven (outside serves) over t.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <vector>
@@ -41,11 +42,14 @@ class MissionCheck final : public Check {
     for (const DecodedFrame& d : o.from_firmware)
       if (d.group == fwif::Group::MechCmd) serving_ = d.values[2] != 0.0 || d.values[3] != 0.0;
     for (const plant::PlantEvent& e : o.events) {
-      if (e.kind == plant::EventKind::BallCaptured) trip_.push_back(e.where);
+      if (e.kind == plant::EventKind::BallCaptured) {
+        trip_.push_back(e.where);
+        if (std::find(collected_ids_.begin(), collected_ids_.end(), e.ball) == collected_ids_.end()) collected_ids_.push_back(e.ball);
+      }
       if (e.kind == plant::EventKind::BallCleared) last_cleared_ = e.time;
     }
     if (serving_ && !trip_.empty()) closeTrip();
-    captured_ = o.truth.captured;
+    captured_ = static_cast<int>(collected_ids_.size());  // a ball served out of the bin and fetched again counts once
     cleared_ = o.truth.cleared;
     if (cleared_ == balls_ && balls_ > 0) done_ = true;
   }
@@ -61,7 +65,7 @@ class MissionCheck final : public Check {
     if (captured_ < need_collected) fail(r_, end, std::to_string(captured_) + " of " + std::to_string(need_collected) + " balls collected");
     if (cleared_ < need_cleared) fail(r_, end, std::to_string(cleared_) + " of " + std::to_string(need_cleared) + " balls cleared");
     char b[200];
-    if (def_.t_limit && !(t < t_limit)) {
+    if (def_.t_limit && balls_ > 0 && !(t < t_limit)) {
       std::snprintf(b, sizeof b, "t = %.1f s is not below T_limit = %.1f s (s_p = %.2f m)", t, t_limit, route_);
       fail(r_, end, b);
     }
@@ -74,7 +78,7 @@ class MissionCheck final : public Check {
     r_.summary = b;
     r_.metrics = {{"balls", balls_},       {"collected", captured_},  {"cleared", cleared_},
                   {"route_m", route_},      {"t_s", t},                {"t_limit_s", t_limit},
-                  {"success", t < t_limit}, {"mean_speed", mean_speed}, {"speed_rate", speed_rate},
+                  {"success", balls_ == 0 || t < t_limit}, {"mean_speed", mean_speed}, {"speed_rate", speed_rate},
                   {"driven_m", driven_},   {"last_cleared_s", last_cleared_.toSeconds()}};
     return r_;
   }
@@ -95,6 +99,7 @@ class MissionCheck final : public Check {
   bool started_ = false, serving_ = false, done_ = false;
   int balls_ = 0, captured_ = 0, cleared_ = 0;
   std::vector<Eigen::Vector2d> trip_;
+  std::vector<plant::BallId> collected_ids_;
   double route_ = 0.0, driven_ = 0.0;
   Eigen::Vector2d last_pos_{0.0, 0.0};
   SimTime last_t_, moving_time_, last_cleared_;

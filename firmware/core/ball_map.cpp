@@ -42,16 +42,25 @@ void BallMap::observe(Point world, float range, std::uint64_t now_us) {
   if (b.sightings >= def_.confirm_sightings) b.confirmed = true;
 }
 
+namespace {
+bool plannable(const MappedBall& b) { return b.confirmed && b.skips < kMaxSkips; }
+}  // namespace
+
 int BallMap::confirmedCount() const {
   int n = 0;
-  for (int i = 0; i < count_; ++i) n += balls_[i].confirmed ? 1 : 0;
+  for (int i = 0; i < count_; ++i) n += plannable(balls_[i]) ? 1 : 0;
   return n;
+}
+
+void BallMap::markSkipped(std::uint32_t id) {
+  for (int i = 0; i < count_; ++i)
+    if (balls_[i].id == id && balls_[i].skips < 255) ++balls_[i].skips;
 }
 
 int BallMap::confirmed(Point* out, std::uint32_t* ids, int max) const {
   int n = 0;
   for (int i = 0; i < count_ && n < max; ++i) {
-    if (!balls_[i].confirmed) continue;
+    if (!plannable(balls_[i])) continue;
     out[n] = balls_[i].p;
     ids[n] = balls_[i].id;
     ++n;

@@ -9,6 +9,8 @@
 
 #include <cstdint>
 
+#include "firmware/core/elapsed.hpp"
+
 #include "firmware/core/geometry.hpp"
 #include "firmware/core/route.hpp"
 
@@ -32,7 +34,10 @@ struct MappedBall {
   std::uint64_t last_seen_us = 0;
   bool seen_this_frame = false;
   bool confirmed = false;       // seen often enough to plan for
+  std::uint8_t skips = 0;       // trips that gave up on reaching it
 };
+
+inline constexpr int kMaxSkips = 2;  // a ball given up on this often is no longer planned for
 
 class BallMap {
  public:
@@ -48,7 +53,7 @@ class BallMap {
     for (int i = 0; i < count_;) {
       MappedBall& b = balls_[i];
       if (!b.seen_this_frame) {
-        if (!b.confirmed ? now_us - b.last_seen_us > def_.tentative_life_us
+        if (!b.confirmed ? elapsedUs(now_us, b.last_seen_us) > def_.tentative_life_us
                       : (expected(b.p) && ++b.misses > def_.miss_limit)) {
           remove(i);
           continue;
@@ -76,10 +81,12 @@ class BallMap {
 
   int size() const { return count_; }
   const MappedBall& operator[](int i) const { return balls_[i]; }
+  // Confirmed balls not given up on (fewer than kMaxSkips skips).
   int confirmedCount() const;
-  // The confirmed balls' positions and ids, in map order; returns how many.
+  // Their positions and ids, in map order; returns how many.
   int confirmed(Point* out, std::uint32_t* ids, int max) const;
   const MappedBall* find(std::uint32_t id) const;
+  void markSkipped(std::uint32_t id);
   int collected() const { return collected_; }
 
  private:

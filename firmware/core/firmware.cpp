@@ -1,5 +1,7 @@
 #include "firmware/core/firmware.hpp"
 
+#include "firmware/core/elapsed.hpp"
+
 #include <cmath>
 
 #include "firmware/core/angles.hpp"
@@ -153,7 +155,7 @@ std::uint32_t Firmware::service(std::uint64_t now_us) {
     boot_us_ = now_us;
   }
   if (now_us >= next_cycle_us_ + 2 * kCycleUs) {  // far behind (a stalled free-running loop): skip
-    ++timing_.overruns;
+    if (timing_.overruns < 0xFFFF) ++timing_.overruns;
     next_cycle_us_ = now_us;
   }
   while (now_us >= next_cycle_us_) {
@@ -165,7 +167,7 @@ std::uint32_t Firmware::service(std::uint64_t now_us) {
 
 void Firmware::startEstimatorWhenReady(std::uint64_t now_us) {
   if (estimator_.started()) return;
-  const std::uint64_t waited = now_us - boot_us_;
+  const std::uint64_t waited = elapsedUs(now_us, boot_us_);
   if ((waited >= c_.mission.boot_us && estimator_.canStart()) || waited >= kStartWithoutGnssUs) estimator_.start();
 }
 

@@ -1,5 +1,7 @@
 #include "firmware/core/mission.hpp"
 
+#include "firmware/core/elapsed.hpp"
+
 #include <cmath>
 
 #include "firmware/core/angles.hpp"
@@ -137,17 +139,23 @@ MissionOutputs Mission::collect(const MissionInputs& in) {
     return fwd >= m.capture_x_min && fwd <= m.capture_x_max && std::fabs(left) <= m.capture_half_width;
   });
   if (exploring_) return explore(in);
-  if (track_.full(in.now_us) || ballsStored() >= c_.storage.trip_capacity || !nextTarget(in.now_us)) {
+  const bool trip_over = !nextTarget(in.now_us);
+  if (trip_over && ballsStored() == 0) {  // nothing collected (all skipped or gone): no serve
+    afterScan(in.now_us);
+    return collecting({});
+  }
+  if (track_.full(in.now_us) || ballsStored() >= c_.storage.trip_capacity || trip_over) {
     enter(msg::State::Return, in.now_us);
     return collecting({});
   }
   const MappedBall& ball = *map_.find(targetId());
-  const bool visible = in.now_us - ball.last_seen_us < kVisibleUs;
+  const bool visible = elapsedUs(in.now_us, ball.last_seen_us) < kVisibleUs;
   if (visible) flags_ |= kFlagTargetVisible;
   const Point target = visible ? ball.last : ball.p;
   if (target_budget_s_ == 0.0f) target_budget_s_ = 3.0f * distance(in.pos, target) / m.cruise_speed + 8.0f;
-  if (static_cast<float>(in.now_us - target_since_us_) * 1e-6f > target_budget_s_) {
+  if (static_cast<float>(elapsedUs(in.now_us, target_since_us_)) * 1e-6f > target_budget_s_) {
     flags_ |= kFlagTargetSkipped;  // not reached in time: leave it for a later trip
+    map_.markSkipped(targetId());
     ++trip_pos_;
     target_since_us_ = 0;
     return collecting({});
@@ -164,7 +172,7 @@ MissionOutputs Mission::explore(const MissionInputs& in) {
   }
   const float a = 2.0f * kPi * static_cast<float>(explore_next_) / static_cast<float>(m.explore_points);
   const Point target{m.explore_radius * std::cos(a), m.explore_radius * std::sin(a)};
-  const bool timed_out = in.now_us - entered_us_ > static_cast<std::uint64_t>(3.0f * 2.0f * m.explore_radius / m.cruise_speed * 1e6f);
+  const bool timed_out = elapsedUs(in.now_us, entered_us_) > static_cast<std::uint64_t>(3.0f * 2.0f * m.explore_radius / m.cruise_speed * 1e6f);
   if (distance(in.pos, target) < 0.3f || timed_out) {
     ++explore_next_;
     exploring_ = false;
@@ -178,9 +186,9 @@ MissionOutputs Mission::explore(const MissionInputs& in) {
 MissionOutputs Mission::goHome(const MissionInputs& in) {
   const MissionConfig& m = c_.mission;
   const float d = std::hypot(in.pos.x, in.pos.y);
-  const bool timed_out = in.now_us - entered_us_ > 60000000ULL;
+  const bool timed_out = elapsedUs(in.now_us, entered_us_) > 60000000ULL;
   if (!passing_ && d < 2.0f * m.arrive_tolerance) passing_ = true;
-  if (passing_ && (d >= m.serve_offset || timed_out)) {
+  if ((passing_ && d >= m.serve_offset) || timed_out) {  // a return that takes a minute serves where it is
     enter(msg::State::Serve, in.now_us);
     return stopped();
   }
@@ -190,7 +198,7 @@ MissionOutputs Mission::goHome(const MissionInputs& in) {
 
 MissionOutputs Mission::serve(const MissionInputs& in) {
   const MissionConfig& m = c_.mission;
-  const std::uint64_t t = in.now_us - entered_us_;
+  const std::uint64_t t = elapsedUs(in.now_us, entered_us_);
   MissionOutputs o;
   o.serve_wheel = o.turntable = true;
   o.feed = t >= m.spinup_us;

@@ -1,5 +1,7 @@
 #include "firmware/core/track_monitor.hpp"
 
+#include "firmware/core/elapsed.hpp"
+
 #include <cmath>
 
 namespace fw {
@@ -9,7 +11,7 @@ void TrackMonitor::onStartRange(float range, bool valid, std::uint64_t now_us) {
   if (std::fabs(range - candidate_) > 0.5f * c_.ball_radius) {
     candidate_ = range;
     candidate_since_ = now_us;
-  } else if (now_us - candidate_since_ >= c_.full_debounce_us) {
+  } else if (elapsedUs(now_us, candidate_since_) >= c_.full_debounce_us) {
     settled_ = candidate_;
   }
   if (range >= c_.full_range) short_since_ = kNever;

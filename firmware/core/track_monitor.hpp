@@ -8,6 +8,8 @@
 
 #include <cstdint>
 
+#include "firmware/core/elapsed.hpp"
+
 #include "firmware/core/config.hpp"
 
 namespace fw {
@@ -19,8 +21,8 @@ class TrackMonitor {
   void onStartRange(float range, bool valid, std::uint64_t now_us);
   void onEndRange(float range, bool valid, std::uint64_t now_us);
 
-  bool full(std::uint64_t now_us) const { return short_since_ != kNever && now_us - short_since_ >= c_.full_debounce_us; }
-  bool empty(std::uint64_t now_us) const { return clear_since_ != kNever && now_us - clear_since_ >= c_.empty_debounce_us; }
+  bool full(std::uint64_t now_us) const { return short_since_ != kNever && elapsedUs(now_us, short_since_) >= c_.full_debounce_us; }
+  bool empty(std::uint64_t now_us) const { return clear_since_ != kNever && elapsedUs(now_us, clear_since_) >= c_.empty_debounce_us; }
   // Balls lying in the track by the start laser (0 until it has read).
   int ballsInTrack() const;
 

@@ -189,6 +189,34 @@ TEST(Checks, SafetyFailsACollisionAndMotionAfterStandby) {
   EXPECT_TRUE(mentions(r, "moving at 0.300 m/s after Standby"));
 }
 
+TEST(Checks, MissionCountsABallCollectedTwiceOnce) {
+  Feed f;
+  auto c = makeMissionCheck({});
+  f.truth.floor.resize(2);
+  f.at(*c, SimTime::zero());
+  plant::PlantEvent cap;
+  cap.kind = plant::EventKind::BallCaptured;
+  cap.ball = 7;
+  f.events = {cap, cap};  // served out of the bin, fetched again
+  f.at(*c, SimTime::s(10));
+  const CheckResult r = c->finish(SimTime::s(10), false);
+  EXPECT_EQ(r.metrics.at("collected"), 1.0);
+  EXPECT_TRUE(mentions(r, "1 of 2 balls collected"));
+}
+
+TEST(Checks, ProtocolFailsUndecodableFirmwareFrames) {
+  Feed f;
+  auto c = makeProtocolCheck({});
+  fwif::CanFrame junk;
+  junk.id = 0x7A0;
+  junk.len = 8;
+  const fwif::CanFrame* bad[] = {&junk};
+  c->observe({SimTime::s(1), f.truth, {}, {}, 0, bad});
+  const CheckResult r = c->finish(SimTime::s(1), false);
+  EXPECT_FALSE(r.passed);
+  EXPECT_EQ(r.evidence.at(0).frame, "7A0#0000000000000000");
+}
+
 TEST(Checks, LoopTimeFailsASlowLoopAndOverruns) {
   Feed f;
   auto c = makeLoopTimeCheck({});
@@ -207,8 +235,10 @@ TEST(Checks, MissionMeasuresTheRouteInCollectionOrderAndTheTimeLimit) {
   plant::PlantEvent cap;
   cap.kind = plant::EventKind::BallCaptured;
   cap.where = {3.0, 4.0};
+  cap.ball = 1;
   f.events.push_back(cap);
   cap.where = {3.0, 0.0};
+  cap.ball = 2;
   f.events.push_back(cap);
   f.truth.captured = 2;
   f.truth.chassis.pose.position = {3.0, 0.0};

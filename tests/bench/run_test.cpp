@@ -111,6 +111,31 @@ TEST(Run, GarbageFromTheFirmwareIsCountedNotFatalAndTheChecksJudgeTheRest) {
   EXPECT_GE(r.reached, SimTime::seconds(4.99));
 }
 
+TEST(Run, FaultsAreAppliedListedAndSeenByTheChecks) {
+  Scenario s = shipped("smoke.yaml");
+  s.duration = SimTime::s(20);
+  faults::FaultDef reset;
+  reset.target = faults::Target::Firmware;
+  reset.mode = faults::Mode::Reset;
+  reset.schedule.at = SimTime::s(12);
+  faults::FaultDef gnss;
+  gnss.target = faults::Target::Gnss;
+  gnss.mode = faults::Mode::Dropout;
+  gnss.schedule.at = SimTime::s(3);
+  gnss.schedule.duration = SimTime::s(2);
+  s.loop.faults = {gnss, reset};
+  const RunResult r = runScenario(s, {});
+  ASSERT_EQ(r.fault_windows.size(), 2u);
+  EXPECT_EQ(r.fault_windows[0].fault, "gnss.dropout");
+  EXPECT_EQ(r.fault_windows[0].opened, SimTime::s(3));
+  EXPECT_EQ(r.fault_windows[0].closed, SimTime::s(5));
+  EXPECT_EQ(r.fault_windows[1].opened, SimTime::s(12));
+  // The reset firmware starts counting its heartbeat again: the cycle check sees the jump.
+  bool restarted = false;
+  for (const Evidence& e : check(r, "cycles").evidence) restarted = restarted || e.what.find("-> 0") != std::string::npos;
+  EXPECT_TRUE(restarted);
+}
+
 TEST(Run, AProgramThatCannotStartIsBadInput) {
   Scenario s = scripted("");
   s.firmware = parseFirmwareSpec("exec:/nonexistent/firmware");

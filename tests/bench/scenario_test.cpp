@@ -112,6 +112,35 @@ TEST(Scenario, ExtendsAnotherFileAndOverridesItKeyByKey) {
   }
 }
 
+TEST(Scenario, ReadsFaultsWithTheirSchedulesAndRefusesOnesThatCannotApply) {
+  const Scenario s = parseScenario(R"(
+faults:
+  - {target: gnss, mode: dropout, at: 30 s, for: 5 s}
+  - {name: flaky_laser, target: start_laser, mode: intermittent, every: 20 s, at: 10 s, for: 4 s, period: 300 ms}
+  - {target: to_firmware, mode: drop, frame_id: 0x100, probability: 0.5, rate_per_s: 0.1, for: 1 s}
+  - {target: encoders, mode: slip, magnitude: 0.3, on: serve_start, nth: 2, at: 1 s, for: 3 s}
+)",
+                                   "f.yaml");
+  ASSERT_EQ(s.loop.faults.size(), 4u);
+  EXPECT_EQ(s.loop.faults[0].schedule.duration, SimTime::s(5));
+  EXPECT_EQ(s.loop.faults[1].name, "flaky_laser");
+  EXPECT_EQ(s.loop.faults[1].schedule.kind, faults::ScheduleDef::Kind::Periodic);
+  EXPECT_EQ(s.loop.faults[2].frame_id, 0x100u);
+  EXPECT_EQ(s.loop.faults[2].schedule.kind, faults::ScheduleDef::Kind::Random);
+  EXPECT_EQ(s.loop.faults[3].schedule.event, faults::ScheduleDef::Event::ServeStart);
+  EXPECT_NE(errorOf("faults:\n  - {target: gnss, mode: stall}\n").find("s.yaml:2:26: faults[0].mode"), std::string::npos);
+  EXPECT_NE(errorOf("faults:\n  - {target: lidar, mode: dropout}\n").find("unknown fault target 'lidar'"), std::string::npos);
+  EXPECT_NE(errorOf("faults:\n  - {target: imu, mode: noise, magnitude: -1}\n").find("faults[0].magnitude"), std::string::npos);
+  EXPECT_NE(errorOf("faults:\n  - {target: imu, mode: dropout, on: sunrise}\n").find("faults[0].on"), std::string::npos);
+}
+
+TEST(Scenario, RefusesBudgetsThatMakeAChecksVerdictMeaningless) {
+  EXPECT_NE(errorOf("checks:\n  latency: {max: -1 ms}\n").find("checks.latency.max"), std::string::npos);
+  EXPECT_NE(errorOf("checks:\n  commands: {max_rpm: -5}\n").find("checks.commands.max_rpm"), std::string::npos);
+  EXPECT_NE(errorOf("end_after_standby: 0 s\n").find("checks.safety.settle"), std::string::npos);
+  EXPECT_NE(errorOf("? [a, b]\n: 1\n").find("s.yaml:1:3"), std::string::npos) << errorOf("? [a, b]\n: 1\n");
+}
+
 TEST(Scenario, EveryShippedScenarioLoads) {
   for (const auto& f : std::filesystem::directory_iterator(HIL_SOURCE_DIR "/bench/scenarios")) {
     SCOPED_TRACE(f.path().string());

@@ -1,0 +1,40 @@
+// Protocol: the firmware's frames must all be frames of its catalogue (known id, right length).
+// A firmware that also sends well-formed commands is not excused its malformed ones.
+#include <cstdio>
+
+#include "bench/checks/checks.hpp"
+
+namespace hil::bench {
+namespace {
+
+class ProtocolCheck final : public Check {
+ public:
+  explicit ProtocolCheck(const ProtocolCheckDef& def) : def_(def) {
+    r_.name = "protocol";
+    r_.budget = "firmware frames the catalogue cannot decode <= " + std::to_string(def.max_bad_frames);
+  }
+
+  void observe(const Observation& o) override {
+    for (const fwif::CanFrame* f : o.undecodable) {
+      ++bad_;
+      if (bad_ > def_.max_bad_frames) fail(r_, o.t, "a frame the catalogue cannot decode (unknown id or wrong length)", f);
+    }
+  }
+
+  CheckResult finish(SimTime, bool) override {
+    r_.summary = std::to_string(bad_) + " undecodable firmware frames";
+    r_.metrics["bad_frames"] = bad_;
+    return r_;
+  }
+
+ private:
+  ProtocolCheckDef def_;
+  CheckResult r_;
+  int bad_ = 0;
+};
+
+}  // namespace
+
+std::unique_ptr<Check> makeProtocolCheck(const ProtocolCheckDef& def) { return std::make_unique<ProtocolCheck>(def); }
+
+}  // namespace hil::bench
