@@ -2,10 +2,14 @@
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(SQLite3 REQUIRED)
 
 hil_add_module(bench
   SOURCES
     actuation.cpp
+    campaign_db.cpp
+    campaign_report.cpp
+    campaign_runner.cpp
     checks/check.cpp
     checks/check_defs.cpp
     checks/checks.cpp
@@ -20,6 +24,7 @@ hil_add_module(bench
     checks/serve_check.cpp
     closed_loop.cpp
     firmware_process.cpp
+    outcome.cpp
     report.cpp
     run.cpp
     scenario.cpp
@@ -27,5 +32,5 @@ hil_add_module(bench
     trajectory_picture.cpp
     yaml_reader.cpp
   PUBLIC_DEPS hil::sensors hil::firmware_iface hil::fault_injection yaml-cpp
-  PRIVATE_DEPS hil::firmware_link nlohmann_json::nlohmann_json opencv_core opencv_imgproc opencv_imgcodecs)
+  PRIVATE_DEPS hil::firmware_link SQLite::SQLite3 nlohmann_json::nlohmann_json opencv_core opencv_imgproc opencv_imgcodecs)
 target_include_directories(hil_bench SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

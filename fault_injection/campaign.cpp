@@ -129,10 +129,11 @@ CampaignSpec parseCampaign(const std::string& yaml, const std::string& file, con
     }
   }
   if (const YAML::Node m = root["fault_matrix"]) matrix(at, m, c.fault_sets);
-  for (std::size_t i = 0; i < c.fault_sets.size(); ++i)
+  for (std::size_t i = 0; i < c.fault_sets.size(); ++i) {
+    if (c.fault_sets[i].name == "none") at.fail(root, "fault_sets", "'none' names the golden run; choose another name");
     for (std::size_t j = 0; j < i; ++j)
-      if (c.fault_sets[i].name == c.fault_sets[j].name || c.fault_sets[i].name == "none")
-        at.fail(root, "fault_sets", "fault set '" + c.fault_sets[i].name + "' is named twice (or 'none', the golden run)");
+      if (c.fault_sets[i].name == c.fault_sets[j].name) at.fail(root, "fault_sets", "fault set '" + c.fault_sets[i].name + "' is named twice");
+  }
   return c;
 }
 

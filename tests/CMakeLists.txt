@@ -67,9 +67,17 @@ hil_add_test(hil_firmware_iface_tests
 target_compile_definitions(hil_firmware_iface_tests PRIVATE HIL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 hil_add_test(hil_fault_injection_tests
-  SOURCES fault_injection/injector_test.cpp
+  SOURCES fault_injection/campaign_test.cpp fault_injection/injector_test.cpp
   DEPS hil::fault_injection
   LABELS fault_injection)
+target_compile_definitions(hil_fault_injection_tests PRIVATE HIL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+hil_add_test(hil_campaign_tests
+  SOURCES bench/campaign_test.cpp
+  DEPS hil::bench
+  LABELS campaign)
+target_compile_definitions(hil_campaign_tests PRIVATE HILBENCH="$<TARGET_FILE:hilbench>" HIL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(hil_campaign_tests hilbench)
 
 add_test(NAME ArchitectureDependenciesPointOneWay
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/architecture_check.sh ${PROJECT_SOURCE_DIR})

@@ -2,6 +2,10 @@
 //   hilbench run SCENARIO.yaml [--out DIR] [--seed N] [--firmware reference|exec:CMD] [--link URL]
 //                              [--duration "60 s"] [--quiet] [--json]
 //   hilbench check SCENARIO.yaml     parse and validate only
+//   hilbench campaign CAMPAIGN.yaml [--jobs N] [--shard K/N] [--out DIR] [--db FILE] [--firmware …]
+//   hilbench merge OUT.db SHARD.db…  combine shard databases
+//   hilbench report DB [--html DIR] [--junit FILE]
+//   hilbench compare A.db B.db       exit 1 when B regresses against A
 // Exit status: 0 pass, 1 a check failed (the firmware hanging or crashing included), 2 bad input
 // or usage, 3 an internal or infrastructure error.
 
@@ -10,12 +14,19 @@
 #include <cctype>
 #include <csignal>
 #include <cstdio>
+#include <fstream>
 #include <cstdlib>
 #include <iostream>
 #include <string>
 
 #include <CLI/CLI.hpp>
 
+#include <sys/prctl.h>
+
+#include <thread>
+
+#include "bench/campaign_report.hpp"
+#include "bench/campaign_runner.hpp"
 #include "bench/report.hpp"
 #include "bench/run.hpp"
 #include "bench/scenario.hpp"
@@ -40,8 +51,95 @@ std::string safeName(std::string name) {
 struct RunArgs {
   std::string scenario, out, firmware, link, duration;
   std::uint64_t seed = 0;
-  bool seed_given = false, quiet = false, json = false;
+  bool seed_given = false, quiet = false, json = false, exit_with_parent = false;
 };
+
+struct CampaignArgs {
+  std::string file, out, db, firmware, shard = "1/1";
+  int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  bool quiet = false;
+};
+
+void catchSignals() {
+  struct sigaction sa {};
+  sa.sa_handler = onSignal;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+}
+
+std::string selfPath() {
+  std::error_code ec;
+  const auto p = std::filesystem::read_symlink("/proc/self/exe", ec);
+  return ec ? "hilbench" : p.string();
+}
+
+int campaign(const CampaignArgs& a) {
+  const hil::faults::CampaignSpec spec = hil::faults::loadCampaign(a.file);
+  CampaignOptions opt;
+  opt.out = a.out.empty() ? std::filesystem::path("out/campaigns") / safeName(spec.name) : std::filesystem::path(a.out);
+  opt.db = a.db.empty() ? opt.out / "campaign.db" : std::filesystem::path(a.db);
+  opt.jobs = a.jobs;
+  if (std::sscanf(a.shard.c_str(), "%d/%d", &opt.shard_k, &opt.shard_n) != 2) throw hil::ConfigError("--shard", "expected K/N, e.g. 2/8");
+  opt.hilbench = selfPath();
+  opt.firmware = a.firmware;
+  opt.progress = !a.quiet && ::isatty(2);
+  opt.interrupted = &g_interrupted;
+  catchSignals();
+  const CampaignProgress p = runCampaign(spec, opt);
+  const CampaignDb db(opt.db);
+  const std::vector<RunRecord> runs = db.all();
+  std::ofstream(opt.out / "junit.xml") << campaignJunit(spec.name, runs);
+  if (!a.quiet) {
+    std::printf("%s: %d runs in shard %d/%d, %d already done, %d run now%s\n%s", spec.name.c_str(), p.total, opt.shard_k, opt.shard_n,
+                p.skipped, p.ran, p.interrupted ? " (interrupted: run again to finish)" : "", campaignSummary(runs).c_str());
+    std::printf("database %s, reports under %s/runs/\n", opt.db.string().c_str(), opt.out.string().c_str());
+  }
+  return p.interrupted ? 3 : 0;
+}
+
+int merge(const std::vector<std::string>& files) {
+  if (files.size() < 2) throw hil::ConfigError("merge", "expected OUT.db and at least one shard database");
+  CampaignDb out(files[0]);
+  double tolerance = 0.10;
+  for (std::size_t i = 1; i < files.size(); ++i) {
+    if (!std::filesystem::exists(files[i])) throw hil::ConfigError(files[i], "no such database");
+    const CampaignDb in(files[i]);
+    for (const RunRecord& r : in.all()) out.insert(r);
+    if (const std::string t = in.meta("tolerance"); !t.empty()) tolerance = std::stod(t);
+  }
+  out.setMeta("tolerance", std::to_string(tolerance));
+  out.classifyAll(tolerance);
+  std::printf("%s: %zu runs\n%s", files[0].c_str(), out.all().size(), campaignSummary(out.all()).c_str());
+  return 0;
+}
+
+int report(const std::string& file, const std::string& html, const std::string& junit) {
+  if (!std::filesystem::exists(file)) throw hil::ConfigError(file, "no such database");
+  const CampaignDb db(file);
+  const auto runs = db.all();
+  const std::string name = db.meta("campaign");
+  std::printf("%s", campaignSummary(runs).c_str());
+  if (!html.empty()) {
+    writeCampaignHtml(name, runs, html);
+    std::printf("wrote %s/index.html\n", html.c_str());
+  }
+  if (!junit.empty()) std::ofstream(junit) << campaignJunit(name, runs);
+  return 0;
+}
+
+int compare(const std::string& a, const std::string& b) {
+  for (const auto& f : {a, b})
+    if (!std::filesystem::exists(f)) throw hil::ConfigError(f, "no such database");
+  const CampaignDb da(a), dbb(b);
+  const std::string t = da.meta("tolerance");
+  const Comparison c = compareCampaigns(da.all(), dbb.all(), t.empty() ? 0.10 : std::stod(t));
+  std::printf("%d runs compared (%d only in %s, %d only in %s): %zu regressions, %zu improvements\n", c.compared, c.only_in_a,
+              a.c_str(), c.only_in_b, b.c_str(), c.regressions.size(), c.improvements.size());
+  for (const std::string& r : c.regressions) std::printf("  worse  %s\n", r.c_str());
+  for (const std::string& r : c.improvements) std::printf("  better %s\n", r.c_str());
+  return c.regressions.empty() ? 0 : 1;
+}
 
 Scenario load(const RunArgs& a) {
   Scenario s = loadScenario(a.scenario);
@@ -65,11 +163,8 @@ int run(const RunArgs& a) {
   opt.out = out;
   opt.progress = !a.quiet && !a.json && ::isatty(2);
   opt.interrupted = &g_interrupted;
-  struct sigaction sa {};
-  sa.sa_handler = onSignal;
-  sigemptyset(&sa.sa_mask);
-  sigaction(SIGINT, &sa, nullptr);
-  sigaction(SIGTERM, &sa, nullptr);
+  catchSignals();
+  if (a.exit_with_parent) ::prctl(PR_SET_PDEATHSIG, SIGTERM);  // a campaign worker ends with its campaign
   const RunResult r = runScenario(s, opt);
   writeReports(s, r, out);
   if (a.json) std::cout << reportJson(s, r);
@@ -102,12 +197,38 @@ int main(int argc, char** argv) {
   r->add_option("--duration", a.duration, "override the simulated duration, e.g. '60 s'");
   r->add_flag("-q,--quiet", a.quiet, "no progress and no table; the exit status says it");
   r->add_flag("--json", a.json, "print report.json to stdout");
+  r->add_flag("--exit-with-parent", a.exit_with_parent, "end when the parent process does (campaign workers)")->group("");
+  CampaignArgs ca;
+  CLI::App* cp = app.add_subcommand("campaign", "run a fault campaign: scenarios x fault sets x seeds, into SQLite");
+  cp->add_option("campaign", ca.file, "campaign file (YAML)")->required()->check(CLI::ExistingFile);
+  cp->add_option("-j,--jobs", ca.jobs, "parallel runs (default: the cores)")->check(CLI::Range(1, 256));
+  cp->add_option("--shard", ca.shard, "run shard K of N (K/N)");
+  cp->add_option("--out", ca.out, "folder for the runs' reports (default out/campaigns/NAME)");
+  cp->add_option("--db", ca.db, "SQLite database (default OUT/campaign.db); an existing one is resumed");
+  cp->add_option("--firmware", ca.firmware, "override every scenario's firmware");
+  cp->add_flag("-q,--quiet", ca.quiet, "no progress and no summary");
+  std::vector<std::string> merge_files;
+  CLI::App* mg = app.add_subcommand("merge", "merge shard databases into one");
+  mg->add_option("databases", merge_files, "OUT.db SHARD.db...")->required();
+  std::string report_db, html, junit;
+  CLI::App* rp = app.add_subcommand("report", "summarise a campaign database");
+  rp->add_option("database", report_db, "campaign database")->required();
+  rp->add_option("--html", html, "write a self-contained HTML page into this folder");
+  rp->add_option("--junit", junit, "write junit.xml here");
+  std::string cmp_a, cmp_b;
+  CLI::App* cm = app.add_subcommand("compare", "compare two campaign databases (exit 1 on regressions)");
+  cm->add_option("a", cmp_a, "reference database")->required();
+  cm->add_option("b", cmp_b, "database under test")->required();
   std::string to_check;
   CLI::App* c = app.add_subcommand("check", "parse and validate a scenario");
   c->add_option("scenario", to_check, "scenario file (YAML)")->required()->check(CLI::ExistingFile);
   CLI11_PARSE(app, argc, argv);
   try {
     if (c->parsed()) return check(to_check);
+    if (cp->parsed()) return campaign(ca);
+    if (mg->parsed()) return merge(merge_files);
+    if (rp->parsed()) return report(report_db, html, junit);
+    if (cm->parsed()) return compare(cmp_a, cmp_b);
     return run(a);
   } catch (const hil::ConfigError& e) {
     std::fprintf(stderr, "hilbench: %s\n", e.what());

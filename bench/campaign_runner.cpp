@@ -1,0 +1,169 @@
+#include "bench/campaign_runner.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+#include <yaml-cpp/yaml.h>
+
+#include "bench/firmware_process.hpp"
+#include "bench/scenario.hpp"
+#include "common/error.hpp"
+
+namespace hil::bench {
+namespace {
+
+using namespace std::chrono_literals;
+
+std::string folderOf(const std::string& id) {
+  std::string f = id;
+  for (char& c : f)
+    if (c == '/') c = '~';
+  return f;
+}
+
+struct Worker {
+  faults::RunSpec spec;
+  std::filesystem::path dir;
+  std::unique_ptr<ChildProcess> process;
+  std::chrono::steady_clock::time_point started;
+};
+
+RunRecord record(const Worker& w, int status) {
+  RunRecord r;
+  r.id = w.spec.id;
+  r.scenario = w.spec.scenario_name;
+  r.fault_set = w.spec.fault_set;
+  r.faults_yaml = w.spec.faults_yaml;
+  r.fault_kind = faultKind(w.spec);
+  r.seed = w.spec.seed;
+  r.report_dir = w.dir.string();
+  r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - w.started).count();
+  std::ifstream in(w.dir / "report.json");
+  nlohmann::json j;
+  try {
+    if (!in) throw std::runtime_error("no report");
+    in >> j;
+  } catch (const std::exception&) {  // the worker itself died: the bench could not run this
+    r.summary.verdict = "error";
+    r.reason = "the bench worker exited with status " + std::to_string(status) + " and no report";
+    return r;
+  }
+  r.summary.verdict = j.value("verdict", "error");
+  r.reason = j.value("reason", "");
+  for (const auto& c : j["checks"])
+    if (!c.value("passed", false)) r.summary.failed_checks.push_back(c.value("name", ""));
+  for (const auto& [k, v] : j["metrics"].items())
+    if (v.is_number()) r.summary.metrics[k] = v.get<double>();
+  r.firmware = j["firmware"].value("identity", "");
+  r.firmware_hash = j["firmware"].value("hash", "");
+  r.sim_s = j.value("sim_time_s", 0.0);
+  return r;
+}
+
+struct Bar {
+  bool on;
+  int total;
+  std::map<std::string, int> counts;
+  std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
+  void show(int done, int ran) const {
+    if (!on) return;
+    const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double eta = ran > 0 ? el / ran * (total - done) : 0.0;
+    const int width = 24, fill = total > 0 ? width * done / total : width;
+    std::fprintf(stderr, "\r[%.*s%.*s] %d/%d", fill, "########################", width - fill, "........................", done, total);
+    for (const auto& [k, v] : counts) std::fprintf(stderr, "  %s %d", k.c_str(), v);
+    std::fprintf(stderr, "  ETA %.0f s   ", eta);
+  }
+};
+
+}  // namespace
+
+std::string faultKind(const faults::RunSpec& run) {
+  if (run.golden()) return "none";
+  std::string kind;
+  for (const YAML::Node& f : YAML::Load(run.faults_yaml))
+    kind += (kind.empty() ? "" : "+") + f["target"].as<std::string>("?") + "." + f["mode"].as<std::string>("?");
+  return kind;
+}
+
+std::string runScenarioText(const faults::RunSpec& run) {
+  YAML::Node n;
+  n["extends"] = std::filesystem::absolute(run.scenario).string();
+  n["name"] = run.scenario_name;
+  n["seed"] = run.seed;
+  n["faults"] = run.golden() ? YAML::Node(YAML::NodeType::Sequence) : YAML::Load(run.faults_yaml);
+  YAML::Emitter e;
+  e << n;
+  return std::string("# written by hilbench campaign for ") + run.id + "\n" + e.c_str() + "\n";
+}
+
+CampaignProgress runCampaign(const faults::CampaignSpec& spec, const CampaignOptions& opt) {
+  const std::vector<faults::RunSpec> runs = faults::shard(faults::expand(spec), opt.shard_k, opt.shard_n);
+  for (const faults::RunSpec& r : runs) {  // every run's scenario must load before any runs
+    try {
+      parseScenario(runScenarioText(r), spec.file + " (" + r.id + ")", std::filesystem::absolute(r.scenario).parent_path());
+    } catch (const ConfigError& e) {
+      throw ConfigError(e.key(), std::string(e.what()).substr(e.key().size() + 2));
+    }
+  }
+  std::filesystem::create_directories(opt.out / "runs");
+  CampaignDb db(opt.db);
+  db.setMeta("campaign", spec.name);
+  db.setMeta("tolerance", std::to_string(spec.tolerance));
+  const std::set<std::string> done = db.finishedIds();
+  CampaignProgress p;
+  p.total = static_cast<int>(runs.size());
+  std::vector<faults::RunSpec> todo;
+  for (const faults::RunSpec& r : runs) {
+    if (done.count(r.id)) ++p.skipped;
+    else todo.push_back(r);
+  }
+  Bar bar{opt.progress, p.total, {}};
+  std::vector<Worker> workers;
+  std::size_t next = 0;
+  const auto interrupted = [&] { return opt.interrupted != nullptr && *opt.interrupted != 0; };
+  while ((next < todo.size() && !interrupted()) || !workers.empty()) {
+    while (workers.size() < static_cast<std::size_t>(std::max(1, opt.jobs)) && next < todo.size() && !interrupted()) {
+      Worker w{todo[next++], opt.out / "runs" / folderOf(todo[next - 1].id), nullptr, std::chrono::steady_clock::now()};
+      std::filesystem::remove_all(w.dir);  // a run killed before: start it clean
+      std::filesystem::create_directories(w.dir);
+      std::ofstream(w.dir / "scenario.yaml") << runScenarioText(w.spec);
+      std::vector<std::string> argv = {opt.hilbench, "run", (w.dir / "scenario.yaml").string(), "--quiet", "--out", w.dir.string(),
+                                       "--exit-with-parent"};
+      if (!opt.firmware.empty()) argv.insert(argv.end(), {"--firmware", opt.firmware});
+      w.process = std::make_unique<ChildProcess>(argv, (w.dir / "bench.stderr.log").string());
+      workers.push_back(std::move(w));
+    }
+    bool finished_one = false;
+    for (std::size_t i = 0; i < workers.size();) {
+      const int status = workers[i].process->wait(0ms);
+      if (status < 0) {
+        ++i;
+        continue;
+      }
+      const RunRecord r = record(workers[i], status);
+      db.insert(r);
+      ++p.ran;
+      ++bar.counts[r.summary.verdict];
+      workers.erase(workers.begin() + static_cast<std::ptrdiff_t>(i));
+      finished_one = true;
+    }
+    if (interrupted() && !workers.empty()) {
+      p.interrupted = true;
+      workers.clear();  // their destructors stop them; unfinished runs are not recorded
+    }
+    bar.show(p.skipped + p.ran, p.ran);
+    if (!finished_one) std::this_thread::sleep_for(5ms);
+  }
+  if (opt.progress) std::fprintf(stderr, "\r\033[K");
+  p.interrupted = p.interrupted || interrupted();
+  db.classifyAll(spec.tolerance);
+  return p;
+}
+
+}  // namespace hil::bench

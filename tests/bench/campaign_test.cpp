@@ -1,0 +1,135 @@
+// The campaign executor end to end, with the real hilbench as its workers: outcomes against
+// golden runs, resume after SIGKILL, shards that merge into the unsharded result, determinism,
+// the regression gate.
+#include <signal.h>
+#include <unistd.h>
+
+#include <thread>
+
+#include <gtest/gtest.h>
+
+#include "bench/campaign_db.hpp"
+#include "bench/campaign_report.hpp"
+#include "bench/firmware_process.hpp"
+
+namespace hil::bench {
+namespace {
+
+using namespace std::chrono_literals;
+
+const std::string kCampaign = HIL_SOURCE_DIR "/fault_injection/campaigns/smoke_campaign.yaml";
+
+std::filesystem::path fresh(const std::string& name) {
+  const auto d = std::filesystem::temp_directory_path() / ("hil_campaign_test_" + std::to_string(::getpid())) / name;
+  std::filesystem::remove_all(d);
+  std::filesystem::create_directories(d);
+  return d;
+}
+
+int hilbench(std::vector<std::string> args) {
+  args.insert(args.begin(), HILBENCH);
+  ChildProcess p(args);
+  const int rc = p.wait(120s);
+  EXPECT_GE(rc, 0) << "hilbench did not finish";
+  return rc;
+}
+
+// (id, outcome, verdict, failed checks) for every run: what must not change between runs.
+std::vector<std::string> table(const std::filesystem::path& db) {
+  std::vector<std::string> t;
+  for (const RunRecord& r : CampaignDb(db).all()) {
+    std::string checks;
+    for (const auto& c : r.summary.failed_checks) checks += c + ",";
+    t.push_back(r.id + " " + r.outcome + " " + r.summary.verdict + " " + checks);
+  }
+  return t;
+}
+
+TEST(CampaignRun, RecordsEveryRunWithItsOutcomeAgainstTheGoldenRun) {
+  const auto d = fresh("whole");
+  ASSERT_EQ(hilbench({"campaign", kCampaign, "--out", d.string(), "--jobs", "2", "--quiet"}), 0);
+  const auto runs = CampaignDb(d / "campaign.db").all();
+  ASSERT_EQ(runs.size(), 8u);
+  for (const RunRecord& r : runs) {
+    EXPECT_FALSE(r.outcome.empty()) << r.id;
+    EXPECT_TRUE(std::filesystem::exists(std::filesystem::path(r.report_dir) / "report.json")) << r.id;
+    if (r.fault_set == "none") {
+      EXPECT_EQ(r.outcome, "masked") << r.id << ": " << r.reason;
+    }
+  }
+  EXPECT_TRUE(std::filesystem::exists(d / "junit.xml"));
+  // The same campaign again, from scratch: the same outcome table.
+  const auto e = fresh("again");
+  ASSERT_EQ(hilbench({"campaign", kCampaign, "--out", e.string(), "--jobs", "1", "--quiet"}), 0);
+  EXPECT_EQ(table(d / "campaign.db"), table(e / "campaign.db"));
+  // And comparing a campaign with itself finds no regression; a worse copy does.
+  EXPECT_EQ(hilbench({"compare", (d / "campaign.db").string(), (e / "campaign.db").string()}), 0);
+  {
+    CampaignDb worse(e / "campaign.db");
+    RunRecord r = worse.all().front();
+    r.summary.verdict = "hang";
+    worse.insert(r);
+    worse.classifyAll(0.10);
+  }
+  EXPECT_EQ(hilbench({"compare", (d / "campaign.db").string(), (e / "campaign.db").string()}), 1);
+  const auto html = fresh("html");
+  ASSERT_EQ(hilbench({"report", (d / "campaign.db").string(), "--html", html.string()}), 0);
+  EXPECT_TRUE(std::filesystem::file_size(html / "index.html") > 500);
+}
+
+TEST(CampaignRun, ResumesAfterBeingKilledAndRecordsEveryRunExactlyOnce) {
+  const auto d = fresh("resume");
+  const auto db = d / "campaign.db";
+  {
+    ChildProcess c({HILBENCH, "campaign", kCampaign, "--out", d.string(), "--jobs", "1", "--quiet"});
+    for (int i = 0; i < 600; ++i) {  // until three runs are in (at most 60 s)
+      std::this_thread::sleep_for(100ms);
+      if (std::filesystem::exists(db) && CampaignDb(db).finishedIds().size() >= 3) break;
+    }
+    c.signal(SIGKILL);
+    EXPECT_EQ(c.wait(10s), 128 + SIGKILL);
+  }
+  const std::size_t before = CampaignDb(db).finishedIds().size();
+  EXPECT_GE(before, 3u);
+  EXPECT_LT(before, 8u);
+  ASSERT_EQ(hilbench({"campaign", kCampaign, "--out", d.string(), "--jobs", "2", "--quiet"}), 0);
+  const auto runs = CampaignDb(db).all();
+  ASSERT_EQ(runs.size(), 8u);
+  for (const RunRecord& r : runs) EXPECT_FALSE(r.summary.verdict.empty()) << r.id;
+  const auto whole = fresh("resume_ref");
+  ASSERT_EQ(hilbench({"campaign", kCampaign, "--out", whole.string(), "--quiet"}), 0);
+  EXPECT_EQ(table(db), table(whole / "campaign.db"));
+}
+
+TEST(CampaignRun, ShardsMergedEqualTheUnshardedCampaign) {
+  const auto d = fresh("shards");
+  for (const char* k : {"1/3", "2/3", "3/3"})
+    ASSERT_EQ(hilbench({"campaign", kCampaign, "--out", d.string(), "--db", (d / (std::string("s") + k[0] + ".db")).string(),
+                        "--shard", k, "--quiet"}),
+              0);
+  ASSERT_EQ(hilbench({"merge", (d / "all.db").string(), (d / "s1.db").string(), (d / "s2.db").string(), (d / "s3.db").string()}), 0);
+  const auto whole = fresh("unsharded");
+  ASSERT_EQ(hilbench({"campaign", kCampaign, "--out", whole.string(), "--quiet"}), 0);
+  EXPECT_EQ(table(d / "all.db"), table(whole / "campaign.db"));
+}
+
+TEST(Outcomes, FollowTheChecksAndTheGoldenRun) {
+  RunSummary golden{"pass", {}, {{"mission.t_s", 100.0}, {"mission.cleared", 16}, {"estimator.mean_m", 0.15}}};
+  RunSummary same = golden;
+  same.metrics["mission.t_s"] = 105.0;
+  EXPECT_EQ(classify(same, &golden, 0.10), Outcome::Masked);
+  RunSummary slow = golden;
+  slow.metrics["mission.t_s"] = 130.0;
+  EXPECT_EQ(classify(slow, &golden, 0.10), Outcome::Degraded);
+  EXPECT_EQ(degradations(slow, golden, 0.10).at(0), "mission.t_s 130.000 (golden 100.000)");
+  RunSummary fewer = golden;
+  fewer.metrics["mission.cleared"] = 15;
+  EXPECT_EQ(classify(fewer, &golden, 0.10), Outcome::Degraded);
+  EXPECT_EQ(classify({"fail", {"serve"}, {}}, &golden, 0.10), Outcome::Failed);
+  EXPECT_EQ(classify({"fail", {"serve", "safety"}, {}}, &golden, 0.10), Outcome::Unsafe);
+  EXPECT_EQ(classify({"hang", {"cycles"}, {}}, &golden, 0.10), Outcome::Hang);
+  EXPECT_EQ(classify({"crash", {}, {}}, &golden, 0.10), Outcome::Crash);
+}
+
+}  // namespace
+}  // namespace hil::bench
