@@ -1,7 +1,8 @@
 # The bench: scenarios, the closed loop of plant, sensors and firmware, checks and reports.
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc)
+find_package(PNG REQUIRED)
 find_package(SQLite3 REQUIRED)
 
 hil_add_module(bench
@@ -32,5 +33,5 @@ hil_add_module(bench
     trajectory_picture.cpp
     yaml_reader.cpp
   PUBLIC_DEPS hil::sensors hil::firmware_iface hil::fault_injection yaml-cpp
-  PRIVATE_DEPS hil::firmware_link SQLite::SQLite3 nlohmann_json::nlohmann_json opencv_core opencv_imgproc opencv_imgcodecs)
+  PRIVATE_DEPS hil::firmware_link SQLite::SQLite3 nlohmann_json::nlohmann_json opencv_core opencv_imgproc PNG::PNG)
 target_include_directories(hil_bench SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

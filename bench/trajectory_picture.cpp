@@ -4,7 +4,8 @@
 #include <stdexcept>
 #include <vector>
 
-#include <opencv2/imgcodecs.hpp>
+#include <png.h>
+
 #include <opencv2/imgproc.hpp>
 
 namespace hil::bench {
@@ -76,7 +77,16 @@ void drawTrajectory(const plant::PlantDef& plant, const Trajectory& t, const std
   legend(c, 3, kServe, "serve started");
   legend(c, 4, kBall, "balls at start");
   if (!t.fault_starts.empty()) legend(c, 5, kFault, "fault window opened");
-  if (!cv::imwrite(png.string(), c.img)) throw std::runtime_error(png.string() + ": cannot write");
+  // libpng's simplified API, not OpenCV's imgcodecs: that module links GDAL and a hundred more
+  // libraries, 0.1 s of start-up for every bench process (a campaign starts thousands).
+  png_image image{};
+  image.version = PNG_IMAGE_VERSION;
+  image.width = static_cast<png_uint_32>(c.img.cols);
+  image.height = static_cast<png_uint_32>(c.img.rows);
+  image.format = PNG_FORMAT_BGR;
+  const bool ok = png_image_write_to_file(&image, png.string().c_str(), 0, c.img.data, static_cast<png_int_32>(c.img.step), nullptr) != 0;
+  png_image_free(&image);
+  if (!ok) throw std::runtime_error(png.string() + ": cannot write");
 }
 
 }  // namespace hil::bench

@@ -115,6 +115,7 @@ hil_add_test(hil_firmware_tests
     firmware/mission_test.cpp
     firmware/nn_pid_test.cpp
     firmware/planners_test.cpp
+    firmware/pose_estimator_test.cpp
     firmware/track_monitor_test.cpp
   DEPS hil::firmware_core
   LABELS firmware)

@@ -47,7 +47,7 @@ void Firmware::handle(const Frame& f, std::uint64_t now_us) {
     }
     case msg::kImuGyroId: {
       msg::ImuVector m;
-      if ((ok = msg::parseGyro(f, m))) estimator_.onGyro(m.z);
+      if ((ok = msg::parseGyro(f, m))) estimator_.onGyro(m.z, now_us);
       break;
     }
     case msg::kImuHeadingId: {
@@ -174,7 +174,7 @@ void Firmware::startEstimatorWhenReady(std::uint64_t now_us) {
 void Firmware::cycle(std::uint64_t now_us) {
   const std::uint32_t start = hal_.cycles();
   startEstimatorWhenReady(now_us);
-  estimator_.cycle();
+  estimator_.cycle(now_us);
   history_[history_next_] = {now_us, estimator_.position(), estimator_.yaw()};
   history_next_ = (history_next_ + 1) % kPoseHistory;
   if (history_size_ < kPoseHistory) ++history_size_;

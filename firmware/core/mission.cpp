@@ -47,6 +47,7 @@ void Mission::enter(msg::State s, std::uint64_t now_us) {
   guidance_.retarget();
   if (s == msg::State::Scan) scan_turned_ = 0.0f;
   if (s == msg::State::Return) passing_ = false;
+  if (s == msg::State::Serve) serving_balls_ = ballsStored() > 0 ? ballsStored() : c_.storage.track_capacity;
 }
 
 MissionOutputs Mission::update(const MissionInputs& in) {
@@ -202,7 +203,13 @@ MissionOutputs Mission::serve(const MissionInputs& in) {
   MissionOutputs o;
   o.serve_wheel = o.turntable = true;
   o.feed = t >= m.spinup_us;
-  const bool emptied = o.feed && t >= m.spinup_us + 500000 && track_.empty(in.now_us);
+  bool emptied = o.feed && t >= m.spinup_us + 500000 && track_.empty(in.now_us);
+  // A silent end laser cannot say "empty": serve for as long as the stored balls take, with margin.
+  if (track_.endSilent(in.now_us, 1000000)) {
+    flags_ |= kFlagServeByCount;
+    const std::uint64_t by_count = m.spinup_us + 1000000 + 700000ULL * static_cast<std::uint64_t>(serving_balls_);
+    emptied = emptied || t >= by_count;
+  }
   const bool timed_out = t >= m.serve_timeout_us;
   if (!emptied && !timed_out) return o;
   if (timed_out) flags_ |= kFlagServeTimedOut;

@@ -40,6 +40,7 @@ enum MissionFlag : std::uint8_t {
   kFlagServeTimedOut = 1 << 2,
   kFlagTargetSkipped = 1 << 3,  // a ball was given up on (not reached in time)
   kFlagExploring = 1 << 4,
+  kFlagServeByCount = 1 << 5,   // the end laser went silent: the serve ran by the stored count
 };
 
 class Mission {
@@ -98,6 +99,7 @@ class Mission {
   float target_budget_s_ = 0.0f;
   // Return: through the clearing point, then serve_offset on.
   bool passing_ = false;
+  int serving_balls_ = 0;  // stored when the serve began
   // Explore: the next scan point on the ring.
   int explore_next_ = 0;
   bool exploring_ = false;

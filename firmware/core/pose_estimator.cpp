@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "firmware/core/angles.hpp"
+#include "firmware/core/elapsed.hpp"
 
 namespace fw {
 
@@ -22,6 +23,7 @@ void PoseEstimator::onEncoders(std::int32_t left, std::int32_t right, std::uint6
     const float metres_per_count = 2.0f * kPi * drive_.wheel_radius / static_cast<float>(drive_.counts_per_rev);
     const float dt = static_cast<float>(now_us - last_encoder_us_) * 1e-6f;
     speed_ = 0.5f * static_cast<float>(dl + dr) * metres_per_count / dt;
+    encoder_yaw_rate_ = static_cast<float>(dr - dl) * metres_per_count / dt / drive_.track_width;
     new_speed_ = true;
   }
   have_encoders_ = true;
@@ -60,17 +62,25 @@ void PoseEstimator::start() {
   new_fix_ = new_mag_ = new_speed_ = false;
 }
 
-void PoseEstimator::cycle() {
+bool PoseEstimator::imuStale(std::uint64_t now_us) const { return !have_imu_ || elapsedUs(now_us, imu_us_) > kImuStaleUs; }
+
+void PoseEstimator::cycle(std::uint64_t now_us) {
+  const bool stale = imuStale(now_us);
   if (!started_) {
-    cal_gyro_ += gyro_z_;  // standing still: the mean rate is the bias
-    ++cal_gyros_;
+    if (!stale) {
+      cal_gyro_ += gyro_z_;  // standing still: the mean rate is the bias
+      ++cal_gyros_;
+    }
     return;
   }
-  heading_.predict(gyro_z_, nav_.axis.dt);
+  // The filter subtracts its bias estimate from what it is given: hand it the encoders' rate
+  // with that bias added when the gyro is out.
+  heading_.predict(stale ? encoder_yaw_rate_ + heading_.bias() : gyro_z_, nav_.axis.dt);
   if (new_mag_) heading_.updateYaw(mag_yaw_);
   const float c = std::cos(heading_.yaw()), s = std::sin(heading_.yaw());
-  x_.predict(c * accel_fwd_ - s * accel_left_);
-  y_.predict(s * accel_fwd_ + c * accel_left_);
+  const float fwd = stale ? 0.0f : accel_fwd_, left = stale ? 0.0f : accel_left_;
+  x_.predict(c * fwd - s * left);
+  y_.predict(s * fwd + c * left);
   if (new_fix_) {
     x_.updatePosition(fix_.x);
     y_.updatePosition(fix_.y);

@@ -21,7 +21,11 @@ class PoseEstimator {
  public:
   PoseEstimator(const NavigationConfig& nav, const DriveConfig& drive);
 
-  void onGyro(float yaw_rate) { gyro_z_ = yaw_rate; }   // rad/s, counter-clockwise
+  void onGyro(float yaw_rate, std::uint64_t now_us) {  // rad/s, counter-clockwise
+    gyro_z_ = yaw_rate;
+    imu_us_ = now_us;
+    have_imu_ = true;
+  }
   void onAccel(float forward, float left) { accel_fwd_ = forward; accel_left_ = left; }  // m/s²
   void onEncoders(std::int32_t left, std::int32_t right, std::uint64_t now_us);
   void onFix(std::int32_t lat_e7, std::int32_t lon_e7);
@@ -32,13 +36,18 @@ class PoseEstimator {
   // Ends calibration: starts the filters from the averages (call once canStart()).
   void start();
   bool started() const { return started_; }
-  // One control period: predict with the latest IMU values, then apply what arrived.
-  void cycle();
+  // One control period at now_us: predict with the latest IMU values, then apply what arrived.
+  // Without IMU samples for kImuStaleUs (an IMU outage) the heading follows the encoders' yaw
+  // rate and no acceleration is assumed, instead of integrating a stale rate.
+  void cycle(std::uint64_t now_us);
+  bool imuStale(std::uint64_t now_us) const;
+  static constexpr std::uint64_t kImuStaleUs = 25000;
 
   Point position() const { return {x_.position(), y_.position()}; }
   float yaw() const { return heading_.yaw(); }                  // rad, ENU
   float speed() const { return speed_; }                        // m/s, encoder forward speed
   float yawRate() const { return gyro_z_ - heading_.bias(); }   // rad/s, bias-corrected
+  float encoderYawRate() const { return encoder_yaw_rate_; }    // rad/s, from the wheel counts
   float gyroBias() const { return heading_.bias(); }
 
  private:
@@ -53,7 +62,9 @@ class PoseEstimator {
   bool have_encoders_ = false;
   std::int32_t last_left_ = 0, last_right_ = 0;
   std::uint64_t last_encoder_us_ = 0;
-  float speed_ = 0.0f;
+  float speed_ = 0.0f, encoder_yaw_rate_ = 0.0f;
+  std::uint64_t imu_us_ = 0;
+  bool have_imu_ = false;
   bool new_speed_ = false, new_fix_ = false, new_mag_ = false;
   Point fix_;
   float mag_yaw_ = 0.0f;

@@ -20,6 +20,7 @@ void TrackMonitor::onStartRange(float range, bool valid, std::uint64_t now_us) {
 
 void TrackMonitor::onEndRange(float range, bool valid, std::uint64_t now_us) {
   if (!valid) return;
+  end_valid_us_ = now_us;
   if (range <= c_.empty_range) clear_since_ = kNever;
   else if (clear_since_ == kNever) clear_since_ = now_us;
 }

@@ -28,6 +28,7 @@ struct Rig {
   msg::Command command = msg::Command::None;
   bool start_laser_override = false;
   float start_override = 0.0f;
+  bool end_laser_dead = false;
 
   explicit Rig(RobotConfig config) : c(config) {
     track = std::make_unique<TrackMonitor>(c.storage);
@@ -47,7 +48,7 @@ struct Rig {
   void step() {
     const int before = map.collected();
     track->onStartRange(start_laser_override ? start_override : startRange(), true, t);
-    track->onEndRange(in_track > 0 ? 0.002f : 0.33f, true, t);
+    if (!end_laser_dead) track->onEndRange(in_track > 0 ? 0.002f : 0.33f, true, t);
     out = mission->update({t, true, pos, yaw, command});
     command = msg::Command::None;
     in_track += map.collected() - before;
@@ -141,6 +142,18 @@ TEST(Mission, ABallRollingPastTheStartLaserDoesNotEndTheTrip) {
     rig.step();
     ASSERT_EQ(rig.mission->state(), msg::State::Collect) << "at step " << k;
   }
+}
+
+TEST(Mission, ADeadEndLaserEndsTheServeByTheStoredCount) {
+  Rig rig(noExploring());
+  rig.addBalls({{0.5f, 1.5f}, {-0.5f, 1.5f}});
+  ASSERT_TRUE(rig.runUntil(msg::State::Serve, 60.0));
+  rig.end_laser_dead = true;
+  const std::uint64_t began = rig.t;
+  ASSERT_TRUE(rig.runUntil(msg::State::Scan, 10.0));
+  EXPECT_TRUE(rig.mission->flags() & kFlagServeByCount);
+  EXPECT_EQ(rig.in_track, 0);
+  EXPECT_LT(rig.t - began, 5000000u);  // 0.6 s spin-up + 1 s + 0.7 s per ball, not the 20 s timeout
 }
 
 TEST(Mission, StopParksTheRobotAndStartResumes) {
