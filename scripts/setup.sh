@@ -5,7 +5,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config git
   libbox2d-dev libeigen3-dev libopencv-dev
-  libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libsqlite3-dev sqlite3
+  libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libsqlite3-dev sqlite3 libpng-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   # third-party tools the tests check the bench against
   python3-can python3-serial socat tshark can-utils nodejs
