@@ -66,7 +66,11 @@ void startFirmware(const Scenario& s, const RunOptions& opt, FirmwareEnd& f, Run
     spin = std::chrono::microseconds(parsed.number("spin_us", 0, 0, 1000000));
     f.listener = std::make_unique<fwif::UnixListener>(f.socket_path);
   } else if (url.rfind("socketcan://", 0) == 0) {
-    f.bench_link = fwif::openTransport(url);
+    try {
+      f.bench_link = fwif::openTransport(url);
+    } catch (const fwif::TransportError& e) {
+      throw ConfigError("link", e.what());
+    }
   } else {
     throw ConfigError("link", "'" + url + "': an exec firmware attaches over unix or socketcan://");
   }
@@ -163,7 +167,12 @@ RunResult runScenario(const Scenario& s, const RunOptions& opt) {
     for (auto& c : checks) r.checks.push_back(c->finish(SimTime::zero(), true));
     return r;
   }
-  ClosedLoop loop(s.loop, catalogue, *f.bench_link, f.in_process.get(), log.get());
+  ClosedLoopDef def = s.loop;
+  if (s.firmware.kind == FirmwareSpec::Kind::Exec && s.firmware.link.rfind("socketcan://", 0) == 0) {
+    def.lockstep.first_sync_retry = std::chrono::milliseconds(100);  // until the firmware is listening
+    def.lockstep.first_step_timeout = std::chrono::milliseconds(10000);
+  }
+  ClosedLoop loop(def, catalogue, *f.bench_link, f.in_process.get(), log.get());
   for (const plant::FloorBall& b : loop.plant().truth().floor) r.trajectory.balls_at_start.push_back(b.position);
   std::vector<DecodedFrame> decoded;
   std::vector<const fwif::CanFrame*> undecodable;

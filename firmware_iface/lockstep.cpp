@@ -52,14 +52,25 @@ StepOutcome LockstepBench::finish() {
   if (!begun_) throw std::invalid_argument("LockstepBench::finish without begin");
   begun_ = false;
   const SimTime t = pending_;
-  const auto deadline = std::chrono::steady_clock::now() + options_.step_timeout;
+  const bool first = exchanges_ == 1;
+  const bool retry = first && options_.first_sync_retry.count() > 0;
+  const auto timeout = first && options_.first_step_timeout.count() > 0 ? options_.first_step_timeout : options_.step_timeout;
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
   for (;;) {
     const auto left = posix::timeLeft(deadline);
     if (left.count() <= 0) {
       out.status = StepOutcome::Status::Timeout;
       return out;
     }
-    const Received r = link_.receive(left);
+    const auto wait = retry ? std::min<std::chrono::microseconds>(left, options_.first_sync_retry) : left;
+    const Received r = link_.receive(wait);
+    if (r.status == IoStatus::Timeout && retry && posix::timeLeft(deadline).count() > 0) {
+      if (const IoStatus s = link_.sendAll(batch_); s != IoStatus::Ok) {
+        out.status = statusOf(s);
+        return out;
+      }
+      continue;
+    }
     if (r.status != IoStatus::Ok) {
       out.status = statusOf(r.status);
       return out;

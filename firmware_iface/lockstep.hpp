@@ -19,6 +19,11 @@ namespace hil::fwif {
 
 struct LockstepOptions {
   std::chrono::milliseconds step_timeout{2000};  // wall-clock wait for STEP_DONE
+  // On a bus (SocketCAN) a firmware still starting misses frames sent before it opened its
+  // socket: the first SYNC is then repeated every first_sync_retry (0: never) until answered,
+  // for up to first_step_timeout (0: step_timeout). A late answer to a repeat is ignored as stale.
+  std::chrono::milliseconds first_sync_retry{0};
+  std::chrono::milliseconds first_step_timeout{0};
 };
 
 struct StepOutcome {

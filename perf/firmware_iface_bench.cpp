@@ -21,6 +21,7 @@
 #include "firmware_iface/link_url.hpp"
 #include "firmware_iface/lockstep.hpp"
 #include "firmware_iface/slcan_transport.hpp"
+#include "firmware_iface/socketcan_transport.hpp"
 #include "firmware_iface/unix_transport.hpp"
 
 namespace {
@@ -99,6 +100,9 @@ Pair makePair(int kind) {
     if (kind == 3) a->setSpin(std::chrono::microseconds(50)), b->setSpin(std::chrono::microseconds(50));
     p.bench = std::move(a);
     p.firmware = std::move(b);
+  } else if (kind == 4) {  // only where SocketCAN and vcan0 exist: the vcan VM
+    p.bench = std::make_unique<SocketCanTransport>(LinkUrl::parse("socketcan://vcan0"));
+    p.firmware = std::make_unique<SocketCanTransport>(LinkUrl::parse("socketcan://vcan0"));
   } else {
     int master = -1, slave = -1;
     char name[128];
@@ -112,7 +116,12 @@ Pair makePair(int kind) {
 }
 
 void BM_LockstepExchange(benchmark::State& state) {
-  static const char* kNames[] = {"inproc", "unix", "slcan-pty", "unix, spin 50 us"};
+  static const char* kNames[] = {"inproc", "unix", "slcan-pty", "unix, spin 50 us", "socketcan vcan0"};
+  std::string why;
+  if (state.range(0) == 4 && !SocketCanTransport::available(&why)) {
+    state.SkipWithError(("SocketCAN unavailable: " + why + " (run it in scripts/vcan-vm)").c_str());
+    return;
+  }
   Pair p = makePair(static_cast<int>(state.range(0)));
   std::atomic<bool> stop{false};
   std::thread firmware(firmwareLoop, std::ref(*p.firmware), std::ref(stop));
@@ -132,7 +141,7 @@ void BM_LockstepExchange(benchmark::State& state) {
   state.SetLabel(kNames[state.range(0)]);
   state.counters["failed"] = static_cast<double>(failed);
 }
-BENCHMARK(BM_LockstepExchange)->Arg(0)->Arg(1)->Arg(3)->Arg(2)->UseRealTime()->MinTime(1.0);
+BENCHMARK(BM_LockstepExchange)->Arg(0)->Arg(1)->Arg(3)->Arg(2)->Arg(4)->UseRealTime()->MinTime(1.0);
 
 // The floor: one 16-byte datagram each way between two threads, blocking.
 void BM_RawUnixRoundTrip(benchmark::State& state) {

@@ -11,6 +11,8 @@ packages=(
   python3-can python3-serial socat tshark can-utils nodejs
   # the firmware core's Cortex-M4F build check (tests/firmware/cross_build_check.sh)
   gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib
+  # the SocketCAN VM (scripts/vcan-vm): QEMU, a static busybox, xz for the kernel image
+  qemu-system-x86 busybox-static xz-utils
 )
 # NodeSource's nodejs brings npm and conflicts with Debian's npm package: add it only if missing.
 command -v npm >/dev/null 2>&1 || packages+=(npm)

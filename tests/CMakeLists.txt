@@ -142,3 +142,13 @@ add_test(NAME HilbenchCommandLineReportsAndExitStatuses
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench/cli_test.sh $<TARGET_FILE:hilbench> ${PROJECT_SOURCE_DIR}
           $<TARGET_FILE:hil_scripted_firmware>)
 set_tests_properties(HilbenchCommandLineReportsAndExitStatuses PROPERTIES LABELS bench)
+
+# SocketCAN, inside a small VM (scripts/vcan-vm): this machine's kernel has no AF_CAN. Exit 77
+# (skipped, with the reason) where QEMU or the Debian kernel package cannot be had.
+add_test(NAME VcanTransportContractOnSocketCan
+  COMMAND ${PROJECT_SOURCE_DIR}/scripts/vcan-vm/vm.sh run env HIL_REQUIRE_SOCKETCAN=1
+          $<TARGET_FILE:hil_firmware_iface_tests> --gtest_filter=*socketcan*)
+add_test(NAME VcanEndToEndRunMatchesCandump
+  COMMAND ${PROJECT_SOURCE_DIR}/scripts/vcan-vm/vm.sh run ${CMAKE_CURRENT_SOURCE_DIR}/vcan/end_to_end.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(VcanTransportContractOnSocketCan VcanEndToEndRunMatchesCandump PROPERTIES
+  LABELS vcan SKIP_RETURN_CODE 77 TIMEOUT 900 WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

@@ -110,11 +110,16 @@ class TransportContract : public ::testing::TestWithParam<std::string> {
     const std::string& kind = GetParam();
     if (kind == "socketcan") {
       std::string why;
-      if (!SocketCanTransport::available(&why))
+      // In the vcan VM (HIL_REQUIRE_SOCKETCAN=1) a missing SocketCAN is a failure, not a skip.
+      const bool required = std::getenv("HIL_REQUIRE_SOCKETCAN") != nullptr;
+      if (!SocketCanTransport::available(&why)) {
+        if (required) FAIL() << "SocketCAN required but unavailable: " << why;
         GTEST_SKIP() << "SocketCAN unavailable here (" << why << "); the vcan VM tests run it";
+      }
       try {
         link_ = makeSocketCan();
       } catch (const TransportError& e) {
+        if (required) FAIL() << e.what();
         GTEST_SKIP() << e.what();
       }
       return;

@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Inside the vcan VM: a smoke run with the host firmware process attached over socketcan://vcan0,
+# while candump records the bus; the frames the bench logged must be exactly those on the bus
+# (less SYNC and STEP_DONE, which the bench's frames.log leaves out), in the same order.
+set -u
+build=$1
+out=$(mktemp -d)
+candump -L vcan0 > "$out/candump.log" &
+dump=$!
+sleep 0.5
+"$build/tools/hilbench" run bench/scenarios/smoke.yaml --duration "15 s" --quiet --out "$out/run" \
+  --firmware "exec:$build/firmware/targets/host/hil_fw_host" --link socketcan://vcan0
+rc=$?
+sleep 0.5
+kill "$dump"
+wait "$dump" 2>/dev/null
+python3 - "$out" "$rc" <<'PY'
+import json, sys
+out, rc = sys.argv[1], int(sys.argv[2])
+r = json.load(open(f"{out}/run/report.json"))
+assert r["verdict"] in ("pass", "fail"), f"verdict {r['verdict']}: {r['reason']}"
+ok = {c["name"]: c["passed"] for c in r["checks"]}
+for name in ("commands", "cycles", "latency", "protocol"):
+    assert ok[name], f"check {name} failed over SocketCAN: {[c for c in r['checks'] if c['name'] == name]}"
+logged = [l.split()[2] for l in open(f"{out}/run/frames.log") if l.strip()]
+bus = [l.split()[2] for l in open(f"{out}/candump.log") if l.strip()]
+bus = [f for f in bus if not f.startswith(("010#", "012#"))]
+assert len(logged) > 10000, f"only {len(logged)} frames logged"
+assert logged == bus, f"frames.log and candump differ: {len(logged)} vs {len(bus)} frames; first difference at " + \
+    str(next(i for i, (a, b) in enumerate(zip(logged + [None], bus + [None])) if a != b))
+print(f"socketcan end to end: {len(logged)} frames on vcan0, identical in frames.log and candump; checks "
+      f"commands, cycles, latency, protocol passed; bench exit {rc} ({r['reason']})")
+PY
