@@ -11,9 +11,10 @@ namespace {
 constexpr std::array<std::string_view, 13> kTargets = {"camera", "gnss", "encoders", "imu", "start_laser", "end_laser",
                                                        "to_firmware", "from_firmware", "left_wheel", "right_wheel",
                                                        "collector", "serve", "firmware"};
-constexpr std::array<std::string_view, 22> kModes = {"dropout", "stuck", "noise", "bias", "drift", "delay", "rate", "garbage",
+constexpr std::array<std::string_view, 23> kModes = {"dropout", "stuck", "noise", "bias", "drift", "delay", "rate", "garbage",
                                                      "intermittent", "ghosts", "misses", "jump", "fix_loss", "slip", "drop",
-                                                     "duplicate", "corrupt", "bus_off", "stall", "weaken", "jam", "reset"};
+                                                     "duplicate", "corrupt", "bus_off", "stall", "weaken", "jam", "reset",
+                                                     "reorder"};
 
 bool isSensor(Target t) { return t <= Target::EndLaser; }
 bool isFrames(Target t) { return t == Target::ToFirmware || t == Target::FromFirmware; }
@@ -37,14 +38,15 @@ std::optional<Mode> modeNamed(std::string_view name) {
 
 bool supports(Target t, Mode m) {
   switch (m) {
-    case Mode::Dropout: case Mode::Stuck: case Mode::Delay: case Mode::Rate: case Mode::Intermittent:
+    case Mode::Delay: return isSensor(t) || isFrames(t);
+    case Mode::Dropout: case Mode::Stuck: case Mode::Rate: case Mode::Intermittent:
       return isSensor(t);
     case Mode::Noise: return isSensor(t);
     case Mode::Bias: case Mode::Drift: case Mode::Garbage: return isSensor(t) && t != Target::Camera;
     case Mode::Ghosts: case Mode::Misses: return t == Target::Camera;
     case Mode::Jump: case Mode::FixLoss: return t == Target::Gnss;
     case Mode::Slip: return t == Target::Encoders;
-    case Mode::Drop: case Mode::Duplicate: case Mode::Corrupt: case Mode::BusOff: return isFrames(t);
+    case Mode::Drop: case Mode::Duplicate: case Mode::Corrupt: case Mode::BusOff: case Mode::Reorder: return isFrames(t);
     case Mode::Stall: case Mode::Weaken: return t == Target::LeftWheel || t == Target::RightWheel;
     case Mode::Jam: return t == Target::Collector || t == Target::ServeMechanism;
     case Mode::Reset: return t == Target::Firmware;

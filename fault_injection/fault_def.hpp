@@ -26,7 +26,7 @@ enum class Mode : std::uint8_t {
   Noise,         // added white noise, σ = magnitude (the stream's units)
   Bias,          // added constant, magnitude
   Drift,         // added magnitude × seconds since the window opened
-  Delay,         // published `delay` late
+  Delay,         // published (sensors) or delivered (frames) `delay` late
   Rate,          // only every keep_every-th sample
   Garbage,       // values drawn at random over the stream's range
   Intermittent,  // dropouts switching on and off every `period`
@@ -43,6 +43,7 @@ enum class Mode : std::uint8_t {
   Weaken,        // wheel: its target scaled by magnitude (0..1)
   Jam,           // collector: the brush does not run; serve mechanism: the feed rod does not
   Reset,         // firmware: BENCH_CONTROL Reset when the window opens
+  Reorder,       // frames: each swapped with the next one with `probability`
 };
 
 std::string_view toString(Target t);

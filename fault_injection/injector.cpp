@@ -199,7 +199,18 @@ void FaultInjector::sensors(std::span<const sensors::SensorSample> in, SimTime t
   }
 }
 
-void FaultInjector::frames(std::vector<fwif::CanFrame>& frames, Target target) {
+void FaultInjector::frames(std::vector<fwif::CanFrame>& frames, Target target, SimTime t) {
+  // Frames held back earlier come first: they were sent before this stop's.
+  std::vector<fwif::CanFrame> released;
+  for (auto it = held_frames_.begin(); it != held_frames_.end();) {
+    if (it->target == target && it->due <= t) {
+      released.push_back(it->frame);
+      it = held_frames_.erase(it);
+    } else {
+      ++it;
+    }
+  }
+  if (!released.empty()) frames.insert(frames.begin(), released.begin(), released.end());
   for (Active& f : faults_) {
     if (f.def.target != target || !f.was_active) continue;
     const auto hit = [&](const fwif::CanFrame& c) { return f.def.frame_id == kAllFrames || c.id == f.def.frame_id; };
@@ -218,6 +229,19 @@ void FaultInjector::frames(std::vector<fwif::CanFrame>& frames, Target target) {
         frames.swap(out);
         break;
       }
+      case Mode::Delay: {
+        std::vector<fwif::CanFrame> now;
+        for (const fwif::CanFrame& c : frames) {
+          if (hit(c)) held_frames_.push_back({t + f.def.delay, target, c});
+          else now.push_back(c);
+        }
+        frames.swap(now);
+        break;
+      }
+      case Mode::Reorder:
+        for (std::size_t i = 0; i + 1 < frames.size(); ++i)
+          if (hit(frames[i]) && f.rng.bernoulli(f.def.probability)) std::swap(frames[i], frames[i + 1]), ++i;
+        break;
       case Mode::Corrupt:
         for (fwif::CanFrame& c : frames)
           if (hit(c) && c.len > 0 && f.rng.bernoulli(f.def.probability)) {
@@ -230,9 +254,9 @@ void FaultInjector::frames(std::vector<fwif::CanFrame>& frames, Target target) {
   }
 }
 
-void FaultInjector::toFirmware(std::vector<fwif::CanFrame>& frames, SimTime, const fwif::CanFrame& reset) {
+void FaultInjector::toFirmware(std::vector<fwif::CanFrame>& frames, SimTime t, const fwif::CanFrame& reset) {
   if (faults_.empty()) return;
-  this->frames(frames, Target::ToFirmware);
+  this->frames(frames, Target::ToFirmware, t);
   for (Active& f : faults_)
     if (f.def.mode == Mode::Reset && f.was_active && !f.reset_sent) {
       frames.push_back(reset);
@@ -240,8 +264,8 @@ void FaultInjector::toFirmware(std::vector<fwif::CanFrame>& frames, SimTime, con
     }
 }
 
-void FaultInjector::fromFirmware(std::vector<fwif::CanFrame>& frames, SimTime) {
-  if (!faults_.empty()) this->frames(frames, Target::FromFirmware);
+void FaultInjector::fromFirmware(std::vector<fwif::CanFrame>& frames, SimTime t) {
+  if (!faults_.empty()) this->frames(frames, Target::FromFirmware, t);
 }
 
 plant::WheelCommand FaultInjector::wheels(plant::WheelCommand cmd) const {

@@ -60,7 +60,7 @@ class FaultInjector {
     std::optional<sensors::EncoderSample> last_encoders;
   };
   bool apply(Active& f, sensors::SensorSample& s, SimTime t);  // false: drop it
-  void frames(std::vector<fwif::CanFrame>& frames, Target target);
+  void frames(std::vector<fwif::CanFrame>& frames, Target target, SimTime t);
 
   std::vector<Active> faults_;
   std::vector<AppliedWindow> windows_;
@@ -70,6 +70,12 @@ class FaultInjector {
     sensors::SensorSample sample;
   };
   std::deque<Held> delayed_;
+  struct HeldFrame {
+    SimTime due;
+    Target target;
+    fwif::CanFrame frame;
+  };
+  std::deque<HeldFrame> held_frames_;  // frame delay: in order, released at the first stop due
 };
 
 }  // namespace hil::faults

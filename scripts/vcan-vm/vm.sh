@@ -72,7 +72,12 @@ run() {
   cat "$io/out.log" 2>/dev/null || true
   # isa-debug-exit: QEMU exits with (status << 1) | 1; an even status means the guest never said.
   if [ $((status & 1)) -eq 1 ] && [ -f "$io/done" ]; then
-    return $((status >> 1))
+    status=$((status >> 1))
+    if [ "$status" -ne 0 ] && [ "$status" -ne 77 ]; then
+      echo "vcan VM: the command exited with $status; console:" >&2
+      cat "$io/console.log" >&2
+    fi
+    return "$status"
   fi
   echo "vcan VM: no result (qemu exit $status); console:" >&2
   cat "$io/console.log" >&2

@@ -2,6 +2,7 @@
 // and the window opens and closes at the scheduled simulated time.
 #include "fault_injection/injector.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -310,6 +311,43 @@ TEST(FaultInjector, FrameFaultsHitTheirIdentifierOrEverythingAndOnlyInTheWindow)
   auto d = frames();
   off.toFirmware(d, SimTime::s(3), reset);
   EXPECT_TRUE(d.empty());
+}
+
+TEST(FaultInjector, FrameDelayAndReorderKeepEveryFrameButChangeWhenAndInWhichOrder) {
+  FaultDef delay = window(Target::ToFirmware, Mode::Delay);
+  delay.delay = SimTime::ms(20);
+  delay.frame_id = 0x100;
+  FaultInjector inj({delay}, 3);
+  plant::Truth truth;
+  fwif::CanFrame reset;
+  std::vector<std::pair<SimTime, std::uint32_t>> seen;
+  for (SimTime t = SimTime::ms(4990); t <= SimTime::ms(5040); t += SimTime::ms(5)) {
+    inj.advance(t, truth, {});
+    std::vector<fwif::CanFrame> f(2);
+    f[0].id = 0x100, f[1].id = 0x110;
+    f[0].data[0] = static_cast<std::uint8_t>(t.count() / 5000);
+    inj.toFirmware(f, t, reset);
+    for (const auto& x : f) seen.push_back({t, x.id == 0x100 ? 0x100u + x.data[0] : x.id});
+  }
+  // 0x100 sent at 4.990 and 4.995 s (window open until 5 s) arrives 20 ms late; after 5 s on time.
+  int on_time_110 = 0;
+  for (const auto& [t, id] : seen) on_time_110 += id == 0x110;
+  EXPECT_EQ(on_time_110, 11);
+  EXPECT_EQ(std::count(seen.begin(), seen.end(), std::pair{SimTime::ms(5010), 0x100u + 998u % 256u}), 1);
+  EXPECT_EQ(std::count(seen.begin(), seen.end(), std::pair{SimTime::ms(5015), 0x100u + 999u % 256u}), 1);
+  EXPECT_EQ(std::count(seen.begin(), seen.end(), std::pair{SimTime::ms(5000), 0x100u + 1000u % 256u}), 1);
+  FaultDef reorder = window(Target::FromFirmware, Mode::Reorder);
+  reorder.probability = 1.0;
+  FaultInjector r({reorder}, 3);
+  r.advance(SimTime::s(3), truth, {});
+  std::vector<fwif::CanFrame> f(4);
+  for (std::size_t i = 0; i < 4; ++i) f[i].id = static_cast<std::uint32_t>(0x200 + i);
+  r.fromFirmware(f, SimTime::s(3));
+  ASSERT_EQ(f.size(), 4u);
+  EXPECT_EQ(f[0].id, 0x201u);
+  EXPECT_EQ(f[1].id, 0x200u);
+  EXPECT_EQ(f[2].id, 0x203u);
+  EXPECT_EQ(f[3].id, 0x202u);
 }
 
 TEST(FaultInjector, ActuatorFaultsChangeTheCommandsAsObeyedAndResetIsSentOncePerWindow) {
