@@ -290,7 +290,7 @@ void readInto(Scenario& s, const std::string& text, const std::string& file, con
     root.read("extends", base);
     const std::filesystem::path path = dir / base;
     std::ifstream probe(path);
-    if (!probe) root.fail("extends", "cannot read '" + path.string() + "'");
+    if (!probe || !std::filesystem::is_regular_file(path)) root.fail("extends", "cannot read '" + path.string() + "'");
     readInto(s, readText(path), path.string(), path.parent_path(), depth + 1);
   }
   s.files.push_back(file);
@@ -311,7 +311,7 @@ void readInto(Scenario& s, const std::string& text, const std::string& file, con
       s.firmware = parseFirmwareSpec(spec);
       s.firmware.link = link;
     } catch (const ConfigError& e) {
-      root.fail("firmware", e.what());
+      root.fail("firmware", std::string(e.what()).substr(e.key().size() + 2));
     }
   }
   root.read("link", s.firmware.link);

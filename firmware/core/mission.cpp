@@ -204,8 +204,9 @@ MissionOutputs Mission::serve(const MissionInputs& in) {
   o.serve_wheel = o.turntable = true;
   o.feed = t >= m.spinup_us;
   bool emptied = o.feed && t >= m.spinup_us + 500000 && track_.empty(in.now_us);
-  // A silent end laser cannot say "empty": serve for as long as the stored balls take, with margin.
-  if (track_.endSilent(in.now_us, 1000000)) {
+  // A silent or stuck end laser cannot say "empty": serve for as long as the stored balls take,
+  // with margin.
+  if (track_.endSilent(in.now_us, 1000000) || track_.endStuck(in.now_us, 1500000)) {
     flags_ |= kFlagServeByCount;
     const std::uint64_t by_count = m.spinup_us + 1000000 + 700000ULL * static_cast<std::uint64_t>(serving_balls_);
     emptied = emptied || t >= by_count;

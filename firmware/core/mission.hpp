@@ -40,7 +40,7 @@ enum MissionFlag : std::uint8_t {
   kFlagServeTimedOut = 1 << 2,
   kFlagTargetSkipped = 1 << 3,  // a ball was given up on (not reached in time)
   kFlagExploring = 1 << 4,
-  kFlagServeByCount = 1 << 5,   // the end laser went silent: the serve ran by the stored count
+  kFlagServeByCount = 1 << 5,   // the end laser went silent or stuck: the serve ran by the stored count
 };
 
 class Mission {

@@ -21,6 +21,8 @@ void TrackMonitor::onStartRange(float range, bool valid, std::uint64_t now_us) {
 void TrackMonitor::onEndRange(float range, bool valid, std::uint64_t now_us) {
   if (!valid) return;
   end_valid_us_ = now_us;
+  if (std::fabs(range - end_last_) >= 0.0005f) end_same_since_ = now_us;  // half the 1 mm resolution
+  end_last_ = range;
   if (range <= c_.empty_range) clear_since_ = kNever;
   else if (clear_since_ == kNever) clear_since_ = now_us;
 }

@@ -25,6 +25,11 @@ class TrackMonitor {
   bool empty(std::uint64_t now_us) const { return clear_since_ != kNever && elapsedUs(now_us, clear_since_) >= c_.empty_debounce_us; }
   // True when the end laser has given no valid reading for `silence_us` (a dead sensor).
   bool endSilent(std::uint64_t now_us, std::uint64_t silence_us) const { return elapsedUs(now_us, end_valid_us_) > silence_us; }
+  // True when its readings have not moved by a millimetre for `still_us`: a live laser's noise
+  // (≈ 2 mm) moves every few readings, so this is a stuck one.
+  bool endStuck(std::uint64_t now_us, std::uint64_t still_us) const {
+    return end_same_since_ != kNever && elapsedUs(now_us, end_same_since_) > still_us;
+  }
   // Balls lying in the track by the start laser (0 until it has read).
   int ballsInTrack() const;
 
@@ -34,6 +39,8 @@ class TrackMonitor {
   std::uint64_t short_since_ = kNever;  // start range short since
   std::uint64_t clear_since_ = kNever;  // end range clear since
   std::uint64_t end_valid_us_ = 0;      // last valid end-laser reading
+  float end_last_ = -1.0f;              // m, the last valid end range
+  std::uint64_t end_same_since_ = kNever;
   float candidate_ = -1.0f;                 // start range being watched for stillness
   std::uint64_t candidate_since_ = 0;
   float settled_ = -1.0f;                   // the last start range that held still

@@ -49,6 +49,20 @@ TEST(TrackMonitor, SaysEmptyAfterTheEndLaserStaysClear) {
   EXPECT_TRUE(m.empty(t));
 }
 
+TEST(TrackMonitor, TellsAStuckEndLaserFromALiveOneByItsNoise) {
+  const StorageConfig c;
+  TrackMonitor live(c), stuck(c);
+  std::uint64_t t = 0;
+  for (int k = 0; k < 150; ++k, t += 20 * kMs) {
+    live.onEndRange(0.003f + 0.001f * static_cast<float>(k % 3), true, t);  // noise of a couple of mm
+    stuck.onEndRange(0.003f, true, t);
+  }
+  EXPECT_FALSE(live.endStuck(t, 1500 * kMs));
+  EXPECT_TRUE(stuck.endStuck(t, 1500 * kMs));
+  EXPECT_FALSE(stuck.endSilent(t, 1000 * kMs));
+  EXPECT_TRUE(stuck.endSilent(t + 2000 * kMs, 1000 * kMs));
+}
+
 TEST(TrackMonitor, CountsTheBallsLyingInTheTrackOnceTheReadingSettles) {
   const StorageConfig c;
   TrackMonitor m(c);
