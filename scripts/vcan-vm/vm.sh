@@ -25,8 +25,15 @@ build() {
   work=$(mktemp -d)
   trap 'rm -rf "$work"' RETURN
   pkg=$(apt-cache depends linux-image-amd64 2>/dev/null | awk '/Depends: linux-image-[0-9]/ {print $2; exit}')
-  [ -n "$pkg" ] || skip "no linux-image-amd64 in the package lists (apt-get update?)"
-  (cd "$work" && apt-get download "$pkg" >/dev/null 2>&1) || skip "apt-get download $pkg failed (no network?)"
+  if [ -z "$pkg" ] && [ "$(id -u)" -eq 0 ]; then  # empty package lists on a fresh machine
+    apt-get update -q >/dev/null 2>&1 || true
+    pkg=$(apt-cache depends linux-image-amd64 2>/dev/null | awk '/Depends: linux-image-[0-9]/ {print $2; exit}')
+  fi
+  [ -n "$pkg" ] || skip "no linux-image-amd64 in the package lists (run apt-get update)"
+  if ! (cd "$work" && apt-get download "$pkg" >/dev/null 2>&1); then
+    [ "$(id -u)" -eq 0 ] && apt-get update -q >/dev/null 2>&1 || true  # lists older than the mirror
+    (cd "$work" && apt-get download "$pkg" >/dev/null 2>&1) || skip "apt-get download $pkg failed (no network?)"
+  fi
   dpkg -x "$work"/*.deb "$work/x"
   ver=${pkg#linux-image-}
   kernel="$work/x/boot/vmlinuz-$ver"
