@@ -280,9 +280,10 @@ YAML::Node parseYaml(const std::string& text, const std::string& file) {
   }
 }
 
-void readInto(Scenario& s, const std::string& text, const std::string& file, const std::filesystem::path& dir, int depth) {
+void readInto(Scenario& s, const std::string& text, const std::string& file, const std::filesystem::path& dir, int depth,
+              const std::shared_ptr<YamlMap::Marks>& marks) {
   if (depth > 8) throw ConfigError(file + ": extends", "more than 8 levels of 'extends' (a cycle?)");
-  const YamlMap root(parseYaml(text, file), "", std::make_shared<const std::string>(file));
+  const YamlMap root(parseYaml(text, file), "", std::make_shared<const std::string>(file), marks);
   root.allow({"name", "description", "extends", "seed", "duration", "end_after_standby", "firmware", "link", "lockstep",
               "plant", "sensors", "checks", "faults"});
   if (root.has("extends")) {
@@ -291,7 +292,7 @@ void readInto(Scenario& s, const std::string& text, const std::string& file, con
     const std::filesystem::path path = dir / base;
     std::ifstream probe(path);
     if (!probe || !std::filesystem::is_regular_file(path)) root.fail("extends", "cannot read '" + path.string() + "'");
-    readInto(s, readText(path), path.string(), path.parent_path(), depth + 1);
+    readInto(s, readText(path), path.string(), path.parent_path(), depth + 1, marks);
   }
   s.files.push_back(file);
   Fnv1a h;
@@ -356,15 +357,17 @@ void Scenario::validate() const {
 
 Scenario parseScenario(std::string_view yaml, const std::string& file, const std::filesystem::path& dir) {
   Scenario s;
+  const auto marks = std::make_shared<YamlMap::Marks>();
   try {
-    readInto(s, std::string(yaml), file, dir, 0);
+    readInto(s, std::string(yaml), file, dir, 0, marks);
   } catch (const YAML::Exception& e) {  // anything yaml-cpp itself refuses, with its mark
     throw ConfigError(file + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1), e.msg);
   }
   try {
     s.validate();
-  } catch (const ConfigError& e) {
-    throw ConfigError(file + ": " + e.key(), std::string(e.what()).substr(e.key().size() + 2));
+  } catch (const ConfigError& e) {  // at the value's place in the file that set it, when known
+    const std::string at = locate(*marks, e.key());
+    throw ConfigError((at.empty() ? file : at) + ": " + e.key(), std::string(e.what()).substr(e.key().size() + 2));
   }
   if (s.name.empty()) s.name = std::filesystem::path(file).stem().string();
   s.loop.seed = s.seed;

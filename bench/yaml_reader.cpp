@@ -14,8 +14,8 @@ YAML::Node YamlMap::get(const char* key) const {
   return n[key];
 }
 
-YamlMap::YamlMap(const YAML::Node& node, std::string path, std::shared_ptr<const std::string> file)
-    : node_(node.IsDefined() ? node : YAML::Node()), path_(std::move(path)), file_(std::move(file)) {
+YamlMap::YamlMap(const YAML::Node& node, std::string path, std::shared_ptr<const std::string> file, std::shared_ptr<Marks> marks)
+    : node_(node.IsDefined() ? node : YAML::Node()), path_(std::move(path)), file_(std::move(file)), marks_(std::move(marks)) {
   if (node_.IsDefined() && !node_.IsNull() && !node_.IsMap())
     fail(node_, path_.empty() ? "(top level)" : path_, "expected a map of keys");
 }
@@ -59,12 +59,14 @@ T YamlMap::scalar(const char* key, const char* expected) const {
 
 void YamlMap::read(const char* key, double& out) const {
   if (!has(key)) return;
+  mark(key);
   const double v = scalar<double>(key, "a number");
   if (!std::isfinite(v)) fail(key, "must be finite");
   out = v;
 }
 
 void YamlMap::read(const char* key, int& out) const {
+  mark(key);
   if (has(key)) out = scalar<int>(key, "an integer");
 }
 
@@ -82,12 +84,14 @@ void YamlMap::read(const char* key, std::string& out) const {
 
 void YamlMap::read(const char* key, SimTime& out) const {
   if (!has(key)) return;
+  mark(key);
   const std::string text = scalar<std::string>(key, "a duration such as '100 ms'");
   if (!parseDuration(text, out)) fail(key, "expected a duration with its unit (us, ms, s, min), e.g. '100 ms'; got '" + text + "'");
 }
 
 void YamlMap::read(const char* key, Eigen::Vector2d& out) const {
   if (!has(key)) return;
+  mark(key);
   const YAML::Node n = get(key);
   if (!n.IsSequence() || n.size() != 2) fail(n, path(key), "expected [x, y]");
   try {
@@ -104,20 +108,40 @@ void YamlMap::readDegrees(const char* key, double& radians) const {
   radians = degToRad(deg);
 }
 
-YamlMap YamlMap::child(const char* key) const { return YamlMap(get(key), path(key), file_); }
+void YamlMap::mark(const char* key) const {
+  if (!marks_ || !has(key)) return;
+  const YAML::Mark m = get(key).Mark();
+  (*marks_)[path(key)] = *file_ + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1);
+}
+
+std::string locate(const YamlMap::Marks& marks, const std::string& key_path) {
+  for (std::string k = key_path; !k.empty();) {
+    if (const auto it = marks.find(k); it != marks.end()) return it->second;
+    const auto cut = k.find_last_of(".[");
+    k = cut == std::string::npos ? "" : k.substr(0, cut);
+  }
+  return "";
+}
+
+YamlMap YamlMap::child(const char* key) const {
+  mark(key);
+  return YamlMap(get(key), path(key), file_, marks_);
+}
 
 std::vector<YamlMap> YamlMap::maps(const char* key) const {
   std::vector<YamlMap> out;
   if (!has(key)) return out;
   const YAML::Node n = get(key);
   if (!n.IsSequence()) fail(n, path(key), "expected a list");
-  for (std::size_t i = 0; i < n.size(); ++i) out.emplace_back(n[i], path(key) + "[" + std::to_string(i) + "]", file_);
+  mark(key);
+  for (std::size_t i = 0; i < n.size(); ++i) out.emplace_back(n[i], path(key) + "[" + std::to_string(i) + "]", file_, marks_);
   return out;
 }
 
 std::vector<Eigen::Vector2d> YamlMap::points(const char* key) const {
   std::vector<Eigen::Vector2d> out;
   if (!has(key)) return out;
+  mark(key);
   const YAML::Node n = get(key);
   if (!n.IsSequence()) fail(n, path(key), "expected a list of [x, y]");
   for (std::size_t i = 0; i < n.size(); ++i) {

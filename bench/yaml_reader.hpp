@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <initializer_list>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -20,8 +21,13 @@ namespace hil::bench {
 
 class YamlMap {
  public:
+  // Where each key path was last set ("plant.chassis.mass" → "file.yaml:12:11"): a value that
+  // parses but fails validation later is reported at its place in the file that set it.
+  using Marks = std::map<std::string, std::string>;
+
   // `node` must be a map (or null: an empty section). `path` is its key path ("" at the root).
-  YamlMap(const YAML::Node& node, std::string path, std::shared_ptr<const std::string> file);
+  YamlMap(const YAML::Node& node, std::string path, std::shared_ptr<const std::string> file,
+          std::shared_ptr<Marks> marks = nullptr);
 
   // Throws for any key not in `known`.
   void allow(std::initializer_list<const char*> known) const;
@@ -50,10 +56,16 @@ class YamlMap {
   T scalar(const char* key, const char* expected) const;
   YAML::Node get(const char* key) const;
 
+  void mark(const char* key) const;
+
   YAML::Node node_;
   std::string path_;
   std::shared_ptr<const std::string> file_;
+  std::shared_ptr<Marks> marks_;
 };
+
+// The location of the longest recorded prefix of `key_path` ("" when none).
+std::string locate(const YamlMap::Marks& marks, const std::string& key_path);
 
 // Parses a duration with its unit ("100 ms"); false when it is not one.
 bool parseDuration(const std::string& text, SimTime& out);

@@ -141,6 +141,20 @@ TEST(Scenario, RefusesBudgetsThatMakeAChecksVerdictMeaningless) {
   EXPECT_NE(errorOf("? [a, b]\n: 1\n").find("s.yaml:1:3"), std::string::npos) << errorOf("? [a, b]\n: 1\n");
 }
 
+TEST(Scenario, AnImpossibleValueIsReportedWhereItWasWrittenEvenInABaseFile) {
+  EXPECT_NE(errorOf("seed: 2\nplant:\n  chassis:\n    wheel_radius: -1\n").find("s.yaml:4:19: plant.chassis.wheel_radius"),
+            std::string::npos);
+  const auto dir = std::filesystem::temp_directory_path() / "hil_scenario_marks";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "base.yaml") << "seed: 3\nplant:\n  storage: {track_capacity: 0}\n";
+  try {
+    parseScenario("extends: base.yaml\nduration: 10 s\n", "child.yaml", dir);
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("base.yaml:3:29: plant.storage.track_capacity"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Scenario, EveryShippedScenarioLoads) {
   for (const auto& f : std::filesystem::directory_iterator(HIL_SOURCE_DIR "/bench/scenarios")) {
     SCOPED_TRACE(f.path().string());
