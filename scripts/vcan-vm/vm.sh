@@ -8,9 +8,11 @@
 #   scripts/vcan-vm/vm.sh build                 just builds the cache
 # Exit 77 (skip) when QEMU, busybox or the kernel package is unavailable, with the reason.
 # HIL_VCAN_CACHE: the cache folder (default ~/.cache/hilbench/vcan-vm). HIL_VCAN_TIMEOUT: s.
+# The guest's writes (e.g. to /tmp) land in the tmpfs overlay and vanish with the VM.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
-cache=${HIL_VCAN_CACHE:-${HOME:-/root}/.cache/hilbench/vcan-vm}
+# One cache per version of this script and the init: a change rebuilds it.
+cache=${HIL_VCAN_CACHE:-${HOME:-/root}/.cache/hilbench/vcan-vm}/$(cat "$here/vm.sh" "$here/init" | sha256sum | cut -c1-12)
 skip() { echo "SKIP: $*" >&2; exit 77; }
 
 build() {
