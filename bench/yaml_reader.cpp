@@ -1,6 +1,7 @@
 #include "bench/yaml_reader.hpp"
 
 #include <cmath>
+#include <set>
 #include <sstream>
 
 #include "common/error.hpp"
@@ -34,9 +35,11 @@ void YamlMap::fail(const char* key, const std::string& why) const {
 
 void YamlMap::allow(std::initializer_list<const char*> known) const {
   if (!node_.IsMap()) return;
+  std::set<std::string> seen;
   for (const auto& kv : node_) {
     if (!kv.first.IsScalar()) fail(kv.first, path_.empty() ? "(key)" : path_, "keys must be plain names");
     const std::string k = kv.first.Scalar();
+    if (!seen.insert(k).second) fail(kv.first, path(k.c_str()), "given twice (only one would count)");
     bool ok = false;
     for (const char* n : known) ok = ok || k == n;
     if (ok) continue;

@@ -139,6 +139,7 @@ TEST(Scenario, RefusesBudgetsThatMakeAChecksVerdictMeaningless) {
   EXPECT_NE(errorOf("checks:\n  commands: {max_rpm: -5}\n").find("checks.commands.max_rpm"), std::string::npos);
   EXPECT_NE(errorOf("end_after_standby: 0 s\n").find("checks.safety.settle"), std::string::npos);
   EXPECT_NE(errorOf("? [a, b]\n: 1\n").find("s.yaml:1:3"), std::string::npos) << errorOf("? [a, b]\n: 1\n");
+  EXPECT_NE(errorOf("seed: 1\nseed: 2\n").find("s.yaml:2:1: seed: given twice"), std::string::npos) << errorOf("seed: 1\nseed: 2\n");
 }
 
 TEST(Scenario, AnImpossibleValueIsReportedWhereItWasWrittenEvenInABaseFile) {
