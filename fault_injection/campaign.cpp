@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include <yaml-cpp/yaml.h>
@@ -34,8 +35,11 @@ std::string tag(std::string s) {
 
 void allow(const At& at, const YAML::Node& m, const std::string& path, std::initializer_list<const char*> known) {
   if (!m.IsMap()) at.fail(m, path, "expected a map");
+  std::set<std::string> seen;
   for (const auto& kv : m) {
-    const std::string k = kv.first.as<std::string>();
+    if (!kv.first.IsScalar()) at.fail(kv.first, path.empty() ? "(key)" : path, "keys must be plain names");
+    const std::string k = kv.first.Scalar();
+    if (!seen.insert(k).second) at.fail(kv.first, path.empty() ? k : path + "." + k, "given twice");
     if (std::none_of(known.begin(), known.end(), [&](const char* n) { return k == n; }))
       at.fail(kv.first, path.empty() ? k : path + "." + k, "unknown key");
   }
