@@ -28,7 +28,7 @@ grep -q '<failure' "$out/garbage/junit.xml" || fail "junit.xml lists no failure"
 printf 'plant:\n  scatter: {count: -3}\n' > "$out/bad.yaml"
 msg=$("$hilbench" check "$out/bad.yaml" 2>&1); rc=$?
 [ $rc -eq 2 ] || fail "bad scenario: exit $rc, expected 2"
-echo "$msg" | grep -q "bad.yaml: plant.scatter.count" || fail "bad scenario message: $msg"
+echo "$msg" | grep -q "bad.yaml:2:20: plant.scatter.count" || fail "bad scenario message: $msg"
 printf 'plant:\n  chassis: {mass: heavy}\n' > "$out/bad2.yaml"
 msg=$("$hilbench" run "$out/bad2.yaml" 2>&1); rc=$?
 [ $rc -eq 2 ] || fail "wrong type: exit $rc, expected 2"
