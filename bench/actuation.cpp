@@ -2,21 +2,28 @@
 
 namespace hil::bench {
 
-void applyFirmwareFrames(std::span<const fwif::CanFrame> frames, const fwif::Catalogue& catalogue, SimTime t,
-                         plant::Plant& plant, FirmwareView& view, const faults::FaultInjector& faults) {
+void decodeFirmwareFrames(std::span<const fwif::CanFrame> frames, const fwif::Catalogue& catalogue,
+                          std::vector<DecodedFrame>& decoded, std::vector<const fwif::CanFrame*>& undecodable,
+                          FirmwareView& view) {
+  decoded.clear();
+  undecodable.clear();
   for (const fwif::CanFrame& f : frames) {
-    fwif::Group g;
-    fwif::GroupValues v;
-    const fwif::DecodeStatus s = catalogue.decode(f, g, v);
-    if (s == fwif::DecodeStatus::UnknownId) {
-      ++view.unknown_frames;
+    DecodedFrame d{fwif::Group::Sync, {}, &f};
+    const fwif::DecodeStatus s = catalogue.decode(f, d.group, d.values);
+    if (s == fwif::DecodeStatus::Ok) {
+      decoded.push_back(d);
       continue;
     }
-    if (s != fwif::DecodeStatus::Ok) {
-      ++view.bad_frames;
-      continue;
-    }
-    switch (g) {
+    undecodable.push_back(&f);
+    ++(s == fwif::DecodeStatus::UnknownId ? view.unknown_frames : view.bad_frames);
+  }
+}
+
+void applyFirmwareCommands(std::span<const DecodedFrame> frames, SimTime t, plant::Plant& plant, FirmwareView& view,
+                           const faults::FaultInjector& faults) {
+  for (const DecodedFrame& d : frames) {
+    const fwif::GroupValues& v = d.values;
+    switch (d.group) {
       case fwif::Group::WheelCmd:
         plant.commandWheels(faults.wheels({v[0], v[1]}), t);
         ++view.wheel_commands;

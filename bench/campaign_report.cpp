@@ -8,20 +8,10 @@
 #include <set>
 #include <sstream>
 
+#include "bench/report.hpp"
+
 namespace hil::bench {
 namespace {
-
-std::string esc(const std::string& s) {
-  std::string o;
-  for (const char c : s) {
-    if (c == '&') o += "&amp;";
-    else if (c == '<') o += "&lt;";
-    else if (c == '>') o += "&gt;";
-    else if (c == '"') o += "&quot;";
-    else if (static_cast<unsigned char>(c) >= 0x20 || c == '\n') o += c;
-  }
-  return o;
-}
 
 Outcome outcomeOf(const RunRecord& r) { return outcomeNamed(r.outcome).value_or(Outcome::Error); }
 bool failing(Outcome o) { return severity(o) >= severity(Outcome::Failed); }
@@ -62,12 +52,12 @@ std::string campaignJunit(const std::string& name, const std::vector<RunRecord>&
   for (const RunRecord& r : runs) failures += failing(outcomeOf(r)) ? 1 : 0;
   std::ostringstream x;
   x << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites tests=\"" << runs.size() << "\" failures=\"" << failures << "\">\n";
-  x << "  <testsuite name=\"campaign." << esc(name) << "\" tests=\"" << runs.size() << "\" failures=\"" << failures << "\">\n";
+  x << "  <testsuite name=\"campaign." << xmlEscape(name) << "\" tests=\"" << runs.size() << "\" failures=\"" << failures << "\">\n";
   for (const RunRecord& r : runs) {
-    x << "    <testcase classname=\"campaign." << esc(name) << "." << esc(r.scenario) << "\" name=\"" << esc(r.fault_set + "/seed" + std::to_string(r.seed))
+    x << "    <testcase classname=\"campaign." << xmlEscape(name) << "." << xmlEscape(r.scenario) << "\" name=\"" << xmlEscape(r.fault_set + "/seed" + std::to_string(r.seed))
       << "\" time=\"" << r.wall_s << "\">";
-    if (failing(outcomeOf(r))) x << "<failure type=\"" << esc(r.outcome) << "\" message=\"" << esc(r.reason) << "\"/>";
-    x << "<system-out>" << esc(r.outcome + ": " + r.reason) << "</system-out></testcase>\n";
+    if (failing(outcomeOf(r))) x << "<failure type=\"" << xmlEscape(r.outcome) << "\" message=\"" << xmlEscape(r.reason) << "\"/>";
+    x << "<system-out>" << xmlEscape(r.outcome + ": " + r.reason) << "</system-out></testcase>\n";
   }
   x << "  </testsuite>\n</testsuites>\n";
   return x.str();
@@ -84,15 +74,15 @@ void writeCampaignHtml(const std::string& name, const std::vector<RunRecord>& ru
     if (!fresh && severity(outcomeOf(r)) > severity(it->second)) it->second = outcomeOf(r);
   }
   std::ostringstream h;
-  h << "<!doctype html><html><head><meta charset=\"utf-8\"><title>hilbench campaign " << esc(name) << "</title><style>"
+  h << "<!doctype html><html><head><meta charset=\"utf-8\"><title>hilbench campaign " << xmlEscape(name) << "</title><style>"
     << "body{font-family:sans-serif;margin:2em}table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:3px 8px;text-align:right}"
-    << "th{background:#eee}td.k{text-align:left}</style></head><body>\n<h1>Campaign " << esc(name) << "</h1>\n<p>" << runs.size()
-    << " runs.</p>\n<h2>Outcomes per fault</h2>\n<pre>" << esc(campaignSummary(runs)) << "</pre>\n";
+    << "th{background:#eee}td.k{text-align:left}</style></head><body>\n<h1>Campaign " << xmlEscape(name) << "</h1>\n<p>" << runs.size()
+    << " runs.</p>\n<h2>Outcomes per fault</h2>\n<pre>" << xmlEscape(campaignSummary(runs)) << "</pre>\n";
   h << "<h2>Worst outcome per fault set and scenario</h2>\n<table><tr><th>fault set</th>";
-  for (const std::string& s : scenarios) h << "<th>" << esc(s) << "</th>";
+  for (const std::string& s : scenarios) h << "<th>" << xmlEscape(s) << "</th>";
   h << "</tr>\n";
   for (const std::string& f : sets) {
-    h << "<tr><td class=\"k\">" << esc(f) << "</td>";
+    h << "<tr><td class=\"k\">" << xmlEscape(f) << "</td>";
     for (const std::string& s : scenarios) {
       const auto it = worst.find({f, s});
       if (it == worst.end()) h << "<td></td>";
@@ -107,8 +97,8 @@ void writeCampaignHtml(const std::string& name, const std::vector<RunRecord>& ru
   for (std::size_t i = 0; i < sorted.size() && i < 20 && severity(outcomeOf(*sorted[i])) > 0; ++i) {
     const RunRecord& r = *sorted[i];
     const std::string png = std::filesystem::relative(std::filesystem::path(r.report_dir) / "trajectory.png", dir).string();
-    h << "<li><b>" << esc(r.outcome) << "</b> " << esc(r.id) << ": " << esc(r.reason) << "<br><a href=\"" << esc(png) << "\"><img src=\""
-      << esc(png) << "\" width=\"320\"></a></li>\n";
+    h << "<li><b>" << xmlEscape(r.outcome) << "</b> " << xmlEscape(r.id) << ": " << xmlEscape(r.reason) << "<br><a href=\"" << xmlEscape(png) << "\"><img src=\""
+      << xmlEscape(png) << "\" width=\"320\"></a></li>\n";
   }
   h << "</ol></body></html>\n";
   std::ofstream out(dir / "index.html");

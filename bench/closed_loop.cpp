@@ -77,6 +77,7 @@ LoopEnd ClosedLoop::exchange(SimTime t) {
   // Logged before the verdict: the last frames of a firmware that hangs or dies are its evidence.
   if (log_ != nullptr)
     for (const fwif::CanFrame& f : stop_.from_firmware) log_->write(t, wallNs(), fwif::Direction::FromFirmware, f);
+  decodeFirmwareFrames(stop_.from_firmware, catalogue_, stop_.decoded, stop_.undecodable, view_);
   stop_.events = std::span<const plant::PlantEvent>(events_).subspan(events_reported_);
   events_reported_ = events_.size();
   switch (out.status) {
@@ -85,7 +86,7 @@ LoopEnd ClosedLoop::exchange(SimTime t) {
     case fwif::StepOutcome::Status::Closed: return LoopEnd::FirmwareGone;
     case fwif::StepOutcome::Status::Error: return LoopEnd::LinkError;
   }
-  applyFirmwareFrames(stop_.from_firmware, catalogue_, t, plant_, view_, faults_);
+  applyFirmwareCommands(stop_.decoded, t, plant_, view_, faults_);
   wakeup_ = out.next_wakeup;
   return LoopEnd::Reached;
 }

@@ -43,12 +43,15 @@ enum class LoopEnd : std::uint8_t {
 };
 
 // One lockstep stop as it happened: what went to the firmware before SYNC(t), what came back
-// before STEP_DONE(t), and the plant events since the previous stop. The plant's truth at the
-// stop is ClosedLoop::plant().truth() until the next call.
+// before STEP_DONE(t) (also decoded: `decoded` and `undecodable` point into `from_firmware`), and
+// the plant events since the previous stop. The plant's truth at the stop is
+// ClosedLoop::plant().truth() until the next call.
 struct StopRecord {
   SimTime t;
   std::vector<fwif::CanFrame> to_firmware;
   std::vector<fwif::CanFrame> from_firmware;
+  std::vector<DecodedFrame> decoded;
+  std::vector<const fwif::CanFrame*> undecodable;
   std::span<const plant::PlantEvent> events;
 };
 

@@ -17,6 +17,17 @@ std::string hex(std::uint64_t v) {
   return b;
 }
 
+
+void writeFile(const std::filesystem::path& p, const std::string& text) {
+  std::ofstream out(p, std::ios::binary);
+  out << text;
+  if (!out.flush()) throw std::runtime_error(p.string() + ": cannot write");
+}
+
+double rtf(const RunResult& r) { return r.wall_seconds > 0.0 ? r.reached.toSeconds() / r.wall_seconds : 0.0; }
+
+}  // namespace
+
 std::string xmlEscape(const std::string& s) {
   std::string out;
   for (const char c : s) {
@@ -32,16 +43,6 @@ std::string xmlEscape(const std::string& s) {
   }
   return out;
 }
-
-void writeFile(const std::filesystem::path& p, const std::string& text) {
-  std::ofstream out(p, std::ios::binary);
-  out << text;
-  if (!out.flush()) throw std::runtime_error(p.string() + ": cannot write");
-}
-
-double rtf(const RunResult& r) { return r.wall_seconds > 0.0 ? r.reached.toSeconds() / r.wall_seconds : 0.0; }
-
-}  // namespace
 
 std::string reportJson(const Scenario& s, const RunResult& r) {
   nlohmann::ordered_json j;

@@ -15,6 +15,9 @@ namespace hil::bench {
 std::string reportJson(const Scenario& s, const RunResult& r);
 std::string junitXml(const Scenario& s, const RunResult& r);
 std::string verdictTable(const Scenario& s, const RunResult& r);  // for the terminal
+// Text for XML (and HTML) attributes and content: the five specials escaped, the control
+// characters XML 1.0 forbids dropped.
+std::string xmlEscape(const std::string& s);
 
 // Writes report.json, junit.xml and trajectory.png into `dir`; throws std::runtime_error naming
 // a file it cannot write.

@@ -22,7 +22,6 @@ namespace hil::bench {
 namespace {
 
 using namespace std::chrono_literals;
-constexpr double kStandby = 7.0;  // FW_STATE.State
 
 std::uint64_t fileHash(const std::filesystem::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -174,8 +173,6 @@ RunResult runScenario(const Scenario& s, const RunOptions& opt) {
   }
   ClosedLoop loop(def, catalogue, *f.bench_link, f.in_process.get(), log.get());
   for (const plant::FloorBall& b : loop.plant().truth().floor) r.trajectory.balls_at_start.push_back(b.position);
-  std::vector<DecodedFrame> decoded;
-  std::vector<const fwif::CanFrame*> undecodable;
   std::optional<Eigen::Vector2d> estimate;
   SimTime standby_since = SimTime::max();  // max: not standing by
   SimTime next_sample;
@@ -189,21 +186,14 @@ RunResult runScenario(const Scenario& s, const RunOptions& opt) {
     end = loop.next(s.duration, stopped);
     if (!stopped) break;
     const StopRecord& stop = loop.lastStop();
-    decoded.clear();
-    undecodable.clear();
-    for (const fwif::CanFrame& frame : stop.from_firmware) {
-      DecodedFrame d{fwif::Group::Sync, {}, &frame};
-      if (catalogue.decode(frame, d.group, d.values) == fwif::DecodeStatus::Ok) decoded.push_back(d);
-      else undecodable.push_back(&frame);
-    }
-    for (const DecodedFrame& d : decoded) {
+    for (const DecodedFrame& d : stop.decoded) {
       if (d.group == fwif::Group::Pose) estimate = Eigen::Vector2d{d.values[0], d.values[1]};
       if (d.group == fwif::Group::FwState) {
-        if (d.values[0] != kStandby) standby_since = SimTime::max();
+        if (d.values[0] != kStateStandby) standby_since = SimTime::max();
         else if (standby_since == SimTime::max()) standby_since = stop.t;
       }
     }
-    const Observation o{stop.t, loop.plant().truth(), stop.events, decoded, stop.to_firmware.size(), undecodable};
+    const Observation o{stop.t, loop.plant().truth(), stop.events, stop.decoded, stop.to_firmware.size(), stop.undecodable};
     for (auto& c : checks) c->observe(o);
     record(r.trajectory, o, next_sample, estimate, serving);
     while (windows_seen < loop.faults().windows().size()) {

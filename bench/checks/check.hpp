@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/actuation.hpp"
 #include "common/sim_time.hpp"
 #include "firmware_iface/bench_signals.hpp"
 #include "firmware_iface/can_frame.hpp"
@@ -18,11 +19,9 @@
 
 namespace hil::bench {
 
-struct DecodedFrame {
-  fwif::Group group;
-  fwif::GroupValues values;
-  const fwif::CanFrame* frame;
-};
+// FW_STATE.State values (robot.dbc's value table) the checks and the run loop look for.
+inline constexpr double kStateScan = 2.0;
+inline constexpr double kStateStandby = 7.0;
 
 struct Observation {
   SimTime t;
@@ -57,6 +56,9 @@ class Check {
 };
 
 inline constexpr std::size_t kMaxEvidence = 10;
+
+// The q-quantile (0..1) of ascending microsecond values, in milliseconds; 0 when there are none.
+double quantileMs(const std::vector<std::int64_t>& sorted_us, double q);
 
 // Adds evidence and marks the result failed (keeping at most kMaxEvidence items).
 void fail(CheckResult& r, SimTime t, std::string what, const fwif::CanFrame* frame = nullptr);

@@ -58,9 +58,7 @@ class CycleCheck final : public Check {
       if (end - s.last > s.cycle + def_.tolerance && end - s.last > def_.heartbeat_gap)
         fail(r_, end, s.name + " silent since " + formatSeconds(s.last));
       std::sort(s.intervals_us.begin(), s.intervals_us.end());
-      const auto pct = [&](double q) {
-        return s.intervals_us.empty() ? 0.0 : static_cast<double>(s.intervals_us[static_cast<std::size_t>(q * static_cast<double>(s.intervals_us.size() - 1))]) * 1e-3;
-      };
+      const auto pct = [&](double q) { return quantileMs(s.intervals_us, q); };
       char b[160];
       std::snprintf(b, sizeof b, "%s%s %llu x, interval p50 %.3f / max %.3f ms", summary.empty() ? "" : "; ", s.name.c_str(),
                     static_cast<unsigned long long>(s.count), pct(0.5), pct(1.0));

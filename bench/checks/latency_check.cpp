@@ -34,9 +34,7 @@ class LatencyCheck final : public Check {
     for (const SimTime since : waiting_)
       if (end - since > def_.max) fail(r_, end, "sensor frames at " + formatSeconds(since) + " never answered");
     std::sort(latencies_.begin(), latencies_.end());
-    const auto pct = [&](double q) {
-      return latencies_.empty() ? 0.0 : static_cast<double>(latencies_[static_cast<std::size_t>(q * static_cast<double>(latencies_.size() - 1))]) * 1e-3;
-    };
+    const auto pct = [&](double q) { return quantileMs(latencies_, q); };
     char b[128];
     std::snprintf(b, sizeof b, "%zu samples: p50 %.3f ms, p99 %.3f ms, max %.3f ms", latencies_.size(), pct(0.5), pct(0.99), pct(1.0));
     r_.summary = b;

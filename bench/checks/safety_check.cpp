@@ -7,8 +7,6 @@
 namespace hil::bench {
 namespace {
 
-constexpr double kStandby = 7.0;  // FW_STATE.State value table
-
 class SafetyCheck final : public Check {
  public:
   explicit SafetyCheck(const SafetyCheckDef& def) : def_(def) {
@@ -33,7 +31,7 @@ class SafetyCheck final : public Check {
     }
     for (const DecodedFrame& d : o.from_firmware) {
       if (d.group != fwif::Group::FwState) continue;
-      const bool standby = d.values[0] == kStandby;
+      const bool standby = d.values[0] == kStateStandby;
       if (standby && !standby_since_) standby_since_ = o.t;
       if (!standby) standby_since_.reset();
     }
