@@ -1,7 +1,7 @@
 hil_add_program(hil_perf_plant SOURCES plant_step_bench.cpp DEPS hil::plant benchmark::benchmark)
 hil_add_program(hil_perf_sensors SOURCES sensors_bench.cpp DEPS hil::sensors benchmark::benchmark)
 hil_add_program(hil_perf_firmware_iface SOURCES firmware_iface_bench.cpp
-  DEPS hil::firmware_iface hil::firmware_core benchmark::benchmark util)
+  DEPS hil::firmware_iface hil::firmware_core hil::firmware_link benchmark::benchmark util)
 hil_add_program(hil_perf_firmware SOURCES firmware_bench.cpp
   DEPS hil::bench hil::firmware_link hil::firmware_core benchmark::benchmark)
 hil_add_program(hil_perf_bench SOURCES bench_loop_bench.cpp

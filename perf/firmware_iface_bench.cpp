@@ -2,7 +2,6 @@
 // Run: build/perf/hil_perf_firmware_iface (see BENCHMARKS.md).
 
 #include <atomic>
-#include <cstring>
 #include <memory>
 #include <thread>
 #include <vector>
@@ -15,6 +14,7 @@
 #include <benchmark/benchmark.h>
 
 #include "firmware/core/lockstep.hpp"
+#include "firmware/targets/link/link_hal.hpp"
 #include "firmware_iface/catalogue.hpp"
 #include "firmware_iface/dbc_parser.hpp"
 #include "firmware_iface/inproc_transport.hpp"
@@ -66,19 +66,11 @@ void firmwareLoop(Transport& link, std::atomic<bool>& stop) {
     const Received r = link.receive(std::chrono::milliseconds(50));
     if (r.status == IoStatus::Closed) return;
     if (r.status != IoStatus::Ok || r.frame.fd) continue;
-    fw::Frame in;
-    in.id = r.frame.id;
-    in.len = r.frame.len;
-    std::memcpy(in.data, r.frame.data.data(), 8);
     std::uint64_t t = 0;
-    if (!fw::parseSync(in, t)) continue;
+    if (!fw::parseSync(hil::fwlink::toFirmware(r.frame), t)) continue;
     CanFrame cmd;
     cat.encode(Group::WheelCmd, {100.0, 100.0, 0.0}, cmd);
-    const fw::Frame done = fw::makeStepDone(t, 5000);
-    CanFrame out[2] = {cmd, {}};
-    out[1].id = done.id;
-    out[1].len = done.len;
-    std::memcpy(out[1].data.data(), done.data, 8);
+    CanFrame out[2] = {cmd, hil::fwlink::fromFirmware(fw::makeStepDone(t, 5000))};
     link.sendAll(out);
   }
 }

@@ -62,7 +62,7 @@ hil_add_test(hil_firmware_iface_tests
     firmware_iface/signal_codec_test.cpp
     firmware_iface/slcan_test.cpp
     firmware_iface/transport_contract_test.cpp
-  DEPS hil::firmware_iface hil::firmware_core util
+  DEPS hil::firmware_iface hil::firmware_core hil::firmware_link util
   LABELS firmware_iface)
 target_compile_definitions(hil_firmware_iface_tests PRIVATE HIL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

@@ -1,12 +1,12 @@
 #include "firmware_iface/lockstep.hpp"
 
 #include <atomic>
-#include <cstring>
 #include <thread>
 
 #include <gtest/gtest.h>
 
 #include "firmware/core/lockstep.hpp"
+#include "firmware/targets/link/link_hal.hpp"
 #include "common/error.hpp"
 #include "firmware_iface/dbc_parser.hpp"
 #include "firmware_iface/inproc_transport.hpp"
@@ -18,23 +18,8 @@ namespace {
 using namespace std::chrono_literals;
 using namespace hil::time_literals;
 
-fw::Frame toFw(const CanFrame& f) {
-  fw::Frame g;
-  g.id = f.id;
-  g.extended = f.extended;
-  g.len = f.len;
-  std::memcpy(g.data, f.data.data(), 8);
-  return g;
-}
-
-CanFrame fromFw(const fw::Frame& g) {
-  CanFrame f;
-  f.id = g.id;
-  f.extended = g.extended;
-  f.len = g.len;
-  std::memcpy(f.data.data(), g.data, 8);
-  return f;
-}
+using fwlink::fromFirmware;
+using fwlink::toFirmware;
 
 // A stand-in firmware: on each SYNC it sends one wheel command and asks to wake 5 ms later;
 // `hang_after` SYNCs it stops answering; a frame with id 0x7FF makes it exit.
@@ -44,7 +29,7 @@ void fakeFirmware(Transport& link, const Catalogue& cat, int hang_after = -1) {
     const Received r = link.receive(2s);
     if (r.status != IoStatus::Ok || r.frame.id == 0x7FF) return;
     std::uint64_t t = 0;
-    if (!fw::parseSync(toFw(r.frame), t)) continue;
+    if (!fw::parseSync(toFirmware(r.frame), t)) continue;
     if (++syncs == hang_after) {
       std::this_thread::sleep_for(300ms);
       return;
@@ -52,7 +37,7 @@ void fakeFirmware(Transport& link, const Catalogue& cat, int hang_after = -1) {
     CanFrame cmd;
     cat.encode(Group::WheelCmd, {static_cast<double>(t % 1000), 0.0, static_cast<double>(syncs % 256)}, cmd);
     link.send(cmd);
-    link.send(fromFw(fw::makeStepDone(t, 5000)));
+    link.send(fromFirmware(fw::makeStepDone(t, 5000)));
   }
 }
 
@@ -112,8 +97,8 @@ TEST(Lockstep, CrashedFirmwareClosesTheStep) {
 TEST(Lockstep, IgnoresAStepDoneForAnotherTime) {
   const Catalogue cat = Catalogue::robot();
   auto [bench_end, fw_end] = UnixTransport::pair();
-  fw_end->send(fromFw(fw::makeStepDone(123, 0)));  // late answer to an old SYNC
-  fw_end->send(fromFw(fw::makeStepDoneWaitingForInput(2000)));
+  fw_end->send(fromFirmware(fw::makeStepDone(123, 0)));  // late answer to an old SYNC
+  fw_end->send(fromFirmware(fw::makeStepDoneWaitingForInput(2000)));
   LockstepBench bench(*bench_end, cat);
   const StepOutcome o = bench.step(2_ms, {});
   EXPECT_EQ(o.status, StepOutcome::Status::Done);
@@ -127,15 +112,15 @@ TEST(Lockstep, FirmwareSideFramesAgreeWithTheBenchCodec) {
     CanFrame sync;
     cat.encode(Group::Sync, {static_cast<double>(t)}, sync);
     std::uint64_t parsed = 0;
-    ASSERT_TRUE(fw::parseSync(toFw(sync), parsed));
+    ASSERT_TRUE(fw::parseSync(toFirmware(sync), parsed));
     EXPECT_EQ(parsed, t);
     Group g{};
     GroupValues v{};
-    ASSERT_EQ(cat.decode(fromFw(fw::makeStepDone(t, 70000000)), g, v), DecodeStatus::Ok);
+    ASSERT_EQ(cat.decode(fromFirmware(fw::makeStepDone(t, 70000000)), g, v), DecodeStatus::Ok);
     EXPECT_EQ(g, Group::StepDone);
     EXPECT_EQ(v[0], static_cast<double>(t));
     EXPECT_EQ(v[1], static_cast<double>(fw::kNoWakeup - 1));  // as late as it can ask, not "never"
-    ASSERT_EQ(cat.decode(fromFw(fw::makeStepDoneWaitingForInput(t)), g, v), DecodeStatus::Ok);
+    ASSERT_EQ(cat.decode(fromFirmware(fw::makeStepDoneWaitingForInput(t)), g, v), DecodeStatus::Ok);
     EXPECT_EQ(v[1], static_cast<double>(fw::kNoWakeup));
   }
 }
@@ -150,7 +135,7 @@ TEST(Lockstep, InProcessFirmwareRunsInTheBenchsThreadBetweenBeginAndFinish) {
     // The firmware's step, in this thread: read what is there, answer.
     for (Received r = fw_end->receive(0us); r.status == IoStatus::Ok; r = fw_end->receive(0us)) {
       std::uint64_t at = 0;
-      if (fw::parseSync(toFw(r.frame), at)) fw_end->send(fromFw(fw::makeStepDone(at, 10000)));
+      if (fw::parseSync(toFirmware(r.frame), at)) fw_end->send(fromFirmware(fw::makeStepDone(at, 10000)));
     }
     const StepOutcome o = bench.finish();
     EXPECT_EQ(o.status, StepOutcome::Status::Done);
