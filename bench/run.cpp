@@ -127,7 +127,7 @@ void record(Trajectory& tr, const Observation& o, SimTime& next_sample, const st
     if (e.kind == plant::EventKind::BallCaptured) tr.captures.push_back(e.where);
   for (const DecodedFrame& d : o.from_firmware) {
     if (d.group != fwif::Group::MechCmd) continue;
-    const bool now = d.values[2] != 0.0 || d.values[3] != 0.0;
+    const bool now = servingCommand(d);
     if (now && !serving) tr.serve_starts.push_back(o.truth.chassis.pose.position);
     serving = now;
   }

@@ -57,6 +57,11 @@ class Check {
 
 inline constexpr std::size_t kMaxEvidence = 10;
 
+// True for a MECH_CMD that runs the serve mechanism (feed rod or serve wheel).
+inline bool servingCommand(const DecodedFrame& d) {
+  return d.group == fwif::Group::MechCmd && (d.values[2] != 0.0 || d.values[3] != 0.0);
+}
+
 // The q-quantile (0..1) of ascending microsecond values, in milliseconds; 0 when there are none.
 double quantileMs(const std::vector<std::int64_t>& sorted_us, double q);
 

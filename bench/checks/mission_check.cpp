@@ -40,7 +40,7 @@ class MissionCheck final : public Check {
     last_pos_ = p;
     last_t_ = o.t;
     for (const DecodedFrame& d : o.from_firmware)
-      if (d.group == fwif::Group::MechCmd) serving_ = d.values[2] != 0.0 || d.values[3] != 0.0;
+      if (d.group == fwif::Group::MechCmd) serving_ = servingCommand(d);
     for (const plant::PlantEvent& e : o.events) {
       if (e.kind == plant::EventKind::BallCaptured) {
         trip_.push_back(e.where);

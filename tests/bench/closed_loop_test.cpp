@@ -29,31 +29,32 @@ ClosedLoopDef threeBalls(std::uint64_t seed = 1) {
   return def;
 }
 
+// The reference firmware in this thread over inproc://, with the bench's end of the link.
+struct InProcess {
+  fwif::InprocHub hub;
+  std::unique_ptr<fwif::Transport> bench_end = hub.open("fw"), fw_end = hub.open("fw");
+  fwlink::LinkedFirmware fw{*fw_end};
+};
+
 std::string socketPath(const char* name) { return "/tmp/hil_" + std::to_string(::getpid()) + "_" + name + ".sock"; }
 
 TEST(ClosedLoop, ReferenceFirmwareCollectsAndServesThreeBallsInProcess) {
   const fwif::Catalogue cat = fwif::Catalogue::robot();
-  fwif::InprocHub hub;
-  auto bench_end = hub.open("fw");
-  auto fw_end = hub.open("fw");
-  fwlink::LinkedFirmware fw(*fw_end);
-  ClosedLoop loop(threeBalls(), cat, *bench_end, &fw);
+  InProcess ip;
+  ClosedLoop loop(threeBalls(), cat, *ip.bench_end, &ip.fw);
   ASSERT_EQ(loop.runUntil(SimTime::seconds(90.0)), LoopEnd::Reached);
   EXPECT_EQ(loop.plant().truth().captured, 3);
   EXPECT_EQ(loop.plant().truth().cleared, 3);
   EXPECT_GT(loop.firmware().wheel_commands, 17000u);  // one per 5 ms cycle over 90 s
   EXPECT_EQ(loop.firmware().unknown_frames, 0u);
-  EXPECT_EQ(fw.firmware().counters().bad_frames, 0u);
+  EXPECT_EQ(ip.fw.firmware().counters().bad_frames, 0u);
   ASSERT_TRUE(loop.firmware().pose.has_value());
 }
 
 TEST(ClosedLoop, ReferenceFirmwaresPoseEstimateFollowsTheTruth) {
   const fwif::Catalogue cat = fwif::Catalogue::robot();
-  fwif::InprocHub hub;
-  auto bench_end = hub.open("fw");
-  auto fw_end = hub.open("fw");
-  fwlink::LinkedFirmware fw(*fw_end);
-  ClosedLoop loop(threeBalls(3), cat, *bench_end, &fw);
+  InProcess ip;
+  ClosedLoop loop(threeBalls(3), cat, *ip.bench_end, &ip.fw);
   double sum = 0.0, worst = 0.0, worst_heading = 0.0;
   int n = 0;
   for (int k = 1; k <= 600; ++k) {  // 60 s, compared every 100 ms once booted
@@ -100,11 +101,8 @@ TEST(HostFirmware, HandshakesOverUnixRunsLockstepAndExitsCleanlyOnSigterm) {
 
 TEST(HostFirmware, DrivesThePlantExactlyAsTheInProcessFirmwareDoes) {
   const fwif::Catalogue cat = fwif::Catalogue::robot();
-  fwif::InprocHub hub;
-  auto bench_end = hub.open("fw");
-  auto fw_end = hub.open("fw");
-  fwlink::LinkedFirmware fw(*fw_end);
-  ClosedLoop in_process(threeBalls(7), cat, *bench_end, &fw);
+  InProcess ip;
+  ClosedLoop in_process(threeBalls(7), cat, *ip.bench_end, &ip.fw);
   ASSERT_EQ(in_process.runUntil(SimTime::seconds(20.0)), LoopEnd::Reached);
 
   HostRun host(socketPath("same"));
