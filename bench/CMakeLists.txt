@@ -24,13 +24,19 @@ hil_add_module(bench
     checks/safety_check.cpp
     checks/serve_check.cpp
     closed_loop.cpp
+    firmware_attachment.cpp
     firmware_process.cpp
     outcome.cpp
     report.cpp
     run.cpp
     scenario.cpp
     sensor_frames.cpp
+    taps/end_conditions.cpp
+    taps/frame_log_tap.cpp
+    taps/progress_tap.cpp
+    taps/trajectory_tap.cpp
     trajectory_picture.cpp
+    verdict.cpp
     yaml_reader.cpp
   PUBLIC_DEPS hil::sensors hil::firmware_iface hil::fault_injection yaml-cpp
   PRIVATE_DEPS hil::firmware_link SQLite::SQLite3 nlohmann_json::nlohmann_json opencv_core opencv_imgproc PNG::PNG)

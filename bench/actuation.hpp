@@ -1,40 +1,29 @@
 #pragma once
 // The firmware's frames → what the plant obeys. Each frame is decoded once, at the stop it
-// arrived in; wheel and mechanism commands are applied at that stop's time, every other firmware
-// frame is kept as an observation (state, pose, loop timing) for checks and reports. Frames the
-// catalogue does not know are counted, never fatal.
+// arrived in, and the firmware's reports (state, pose, loop timing) update the loop's
+// FirmwareState; wheel and mechanism commands pass the actuator boundary's interceptors and are
+// applied at that stop's time. Frames the catalogue does not know are counted, never fatal.
 
-#include <cstdint>
-#include <optional>
 #include <span>
 #include <vector>
 
+#include "bench/firmware_state.hpp"
 #include "common/sim_time.hpp"
-#include "fault_injection/injector.hpp"
+#include "fault_injection/boundaries.hpp"
 #include "firmware_iface/catalogue.hpp"
 #include "plant/plant.hpp"
 
 namespace hil::bench {
 
-struct FirmwareView {  // the latest of each firmware report
-  std::optional<fwif::GroupValues> state, pose, loop_timing;
-  std::uint64_t wheel_commands = 0, mech_commands = 0, unknown_frames = 0, bad_frames = 0;
-};
-
-struct DecodedFrame {
-  fwif::Group group;
-  fwif::GroupValues values;
-  const fwif::CanFrame* frame;  // the frame itself, for evidence
-};
-
-// Decodes the firmware's `frames`: the catalogue's into `decoded`, the others (counted in `view`
-// as unknown or malformed) into `undecodable`. Both point into `frames`.
-void decodeFirmwareFrames(std::span<const fwif::CanFrame> frames, const fwif::Catalogue& catalogue,
+// Decodes the firmware's `frames`, received at t: the catalogue's into `decoded` (reports kept
+// in `state`), the others (counted in `state` as unknown or malformed) into `undecodable`. Both
+// point into `frames`.
+void decodeFirmwareFrames(std::span<const fwif::CanFrame> frames, SimTime t, const fwif::Catalogue& catalogue,
                           std::vector<DecodedFrame>& decoded, std::vector<const fwif::CanFrame*>& undecodable,
-                          FirmwareView& view);
-// Applies the commands among `frames` to `plant` at time t; actuator faults in `faults` change
-// them as the plant obeys them.
-void applyFirmwareCommands(std::span<const DecodedFrame> frames, SimTime t, plant::Plant& plant, FirmwareView& view,
-                           const faults::FaultInjector& faults);
+                          FirmwareState& state);
+// Applies the commands among `frames` to `plant` at time t, as the actuator interceptors of
+// `at` let them through, and keeps the firmware's reports in `state`.
+void applyFirmwareCommands(std::span<const DecodedFrame> frames, SimTime t, plant::Plant& plant, FirmwareState& state,
+                           const faults::Boundaries& at);
 
 }  // namespace hil::bench

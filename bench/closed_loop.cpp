@@ -1,68 +1,77 @@
 #include "bench/closed_loop.hpp"
 
-#include <chrono>
-
 #include "bench/sensor_frames.hpp"
 #include "firmware/targets/link/linked_firmware.hpp"
 
 namespace hil::bench {
 namespace {
 
-std::int64_t wallNs() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch()).count();
+// BENCH_CONTROL Reset, what a firmware-reset fault sends.
+fwif::CanFrame resetFrame(const fwif::Catalogue& catalogue) {
+  fwif::CanFrame f;
+  catalogue.encode(fwif::Group::Control, {3.0, 0.0}, f);  // Command 3 = Reset
+  return f;
+}
+
+std::vector<faults::FaultDef> validated(const std::vector<faults::FaultDef>& faults) {
+  for (std::size_t i = 0; i < faults.size(); ++i) faults[i].validate("faults[" + std::to_string(i) + "]");
+  return faults;
 }
 
 }  // namespace
 
 ClosedLoop::ClosedLoop(const ClosedLoopDef& def, const fwif::Catalogue& catalogue, fwif::Transport& link,
-                       fwlink::LinkedFirmware* in_process, fwif::FrameLog* log)
+                       fwlink::LinkedFirmware* in_process)
     : catalogue_(catalogue),
       plant_(def.plant, def.seed),
       sensors_(def.sensors, def.plant, def.seed),
       lockstep_(link, catalogue, def.lockstep),
-      faults_(def.faults, def.seed),
+      faults_(validated(def.faults), def.seed, resetFrame(catalogue)),
       in_process_(in_process),
-      log_(log),
       step_(def.step) {
-  for (std::size_t i = 0; i < def.faults.size(); ++i) def.faults[i].validate("faults[" + std::to_string(i) + "]");
-  catalogue.encode(fwif::Group::Control, {3.0, 0.0}, reset_frame_);  // Command 3 = Reset
+  faults_.attach(boundaries_);
 }
 
 LoopEnd ClosedLoop::runUntil(SimTime end) {
-  bool stopped = false;
-  while (plant_.now() < end)
-    if (const LoopEnd e = next(end, stopped); e != LoopEnd::Reached) return e;
-  return LoopEnd::Reached;
-}
-
-LoopEnd ClosedLoop::next(SimTime end, bool& stopped) {
-  stopped = false;
   while (plant_.now() < end) {
     const SimTime t = plant_.now();
     // At most one stop per plant time: a firmware asking to wake "now" again cannot spin the bench.
     if ((t >= wakeup_ || !inputs_.empty()) && t != exchanged_at_) {
       exchanged_at_ = t;
-      stopped = true;  // lastStop() holds what was exchanged, also when the firmware failed
-      return exchange(t);
+      const LoopEnd e = exchange(t);
+      const bool ended = notifyTaps();  // also the stop at which the firmware failed
+      if (e != LoopEnd::Reached) return e;
+      if (ended) return LoopEnd::Ended;
+      continue;
     }
     stepPlant();
   }
   return LoopEnd::Reached;
 }
 
+bool ClosedLoop::notifyTaps() {
+  const Observation o{stop_.t,         plant_.truth(),    stop_.events, stop_.decoded, stop_.to_firmware,
+                      stop_.undecodable, stop_.from_firmware, state_};
+  bool ends = false;
+  for (StopTap* tap : taps_) {
+    tap->observe(o);
+    ends = tap->endsRun() || ends;
+  }
+  return ends;
+}
+
 void ClosedLoop::stepPlant() {
   plant_.step(plant_.now(), step_);
   events_.insert(events_.end(), plant_.events().begin(), plant_.events().end());
-  faults_.advance(plant_.now(), plant_.truth(), plant_.events());
-  samples_.clear();
-  faults_.sensors(sensors_.update(plant_.truth()), plant_.now(), samples_);
+  boundaries_.afterStep(plant_.now(), plant_.truth(), plant_.events());
+  const std::span<const sensors::SensorSample> published = sensors_.update(plant_.truth());
+  samples_.assign(published.begin(), published.end());
+  boundaries_.samples(plant_.now(), samples_);
   for (const sensors::SensorSample& s : samples_) appendFrames(s, catalogue_, inputs_);
 }
 
 LoopEnd ClosedLoop::exchange(SimTime t) {
-  faults_.toFirmware(inputs_, t, reset_frame_);
-  if (log_ != nullptr)
-    for (const fwif::CanFrame& f : inputs_) log_->write(t, wallNs(), fwif::Direction::ToFirmware, f);
+  boundaries_.toFirmware(t, inputs_);
   fwif::StepOutcome out;
   out.status = lockstep_.begin(t, inputs_);
   if (out.status == fwif::StepOutcome::Status::Done) {
@@ -73,11 +82,8 @@ LoopEnd ClosedLoop::exchange(SimTime t) {
   stop_.to_firmware.swap(inputs_);
   inputs_.clear();
   stop_.from_firmware = std::move(out.from_firmware);
-  faults_.fromFirmware(stop_.from_firmware, t);
-  // Logged before the verdict: the last frames of a firmware that hangs or dies are its evidence.
-  if (log_ != nullptr)
-    for (const fwif::CanFrame& f : stop_.from_firmware) log_->write(t, wallNs(), fwif::Direction::FromFirmware, f);
-  decodeFirmwareFrames(stop_.from_firmware, catalogue_, stop_.decoded, stop_.undecodable, view_);
+  boundaries_.fromFirmware(t, stop_.from_firmware);
+  decodeFirmwareFrames(stop_.from_firmware, t, catalogue_, stop_.decoded, stop_.undecodable, state_);
   stop_.events = std::span<const plant::PlantEvent>(events_).subspan(events_reported_);
   events_reported_ = events_.size();
   switch (out.status) {
@@ -86,7 +92,7 @@ LoopEnd ClosedLoop::exchange(SimTime t) {
     case fwif::StepOutcome::Status::Closed: return LoopEnd::FirmwareGone;
     case fwif::StepOutcome::Status::Error: return LoopEnd::LinkError;
   }
-  applyFirmwareCommands(stop_.decoded, t, plant_, view_, faults_);
+  applyFirmwareCommands(stop_.decoded, t, plant_, state_, boundaries_);
   wakeup_ = out.next_wakeup;
   return LoopEnd::Reached;
 }

@@ -1,20 +1,24 @@
 #pragma once
-// The closed loop: plant, sensors and a firmware on a link, in lockstep. Each 1 ms plant step
-// is followed by the sensors; the bench stops when a sample is published or the firmware asked
-// to wake, sends the frames due and SYNC(t), takes the firmware's frames up to STEP_DONE(t) and
-// applies its commands at t. Everything crosses the catalogue's codec, in-process too. A
-// firmware that stops answering or goes away ends the run with that reason and the last time
-// it reached; the bench itself never waits longer than the lockstep timeout.
+// The closed loop: plant, sensors and a firmware on a link, in lockstep — the one run loop.
+// Each 1 ms plant step is followed by the sensors; the bench stops when a sample is published
+// or the firmware asked to wake, sends the frames due and SYNC(t), takes the firmware's frames
+// up to STEP_DONE(t) and applies its commands at t. Everything crosses the catalogue's codec,
+// in-process too. What crosses passes the interceptors registered at each named boundary (the
+// scenario's faults first); every stop goes to the taps registered with the loop (checks,
+// logs, pictures, progress, end conditions). A firmware that stops answering or goes away
+// ends the run with that reason and the last time it reached; the bench itself never waits
+// longer than the lockstep timeout.
 
 #include <cstdint>
 #include <span>
 #include <vector>
 
 #include "bench/actuation.hpp"
-#include "fault_injection/injector.hpp"
+#include "bench/tap.hpp"
 #include "common/sim_time.hpp"
+#include "fault_injection/boundaries.hpp"
+#include "fault_injection/injector.hpp"
 #include "firmware_iface/catalogue.hpp"
-#include "firmware_iface/frame_log.hpp"
 #include "firmware_iface/lockstep.hpp"
 #include "firmware_iface/transport.hpp"
 #include "plant/plant.hpp"
@@ -37,6 +41,7 @@ struct ClosedLoopDef {
 
 enum class LoopEnd : std::uint8_t {
   Reached,       // simulated the time asked for
+  Ended,         // a tap's end condition held (Standby long enough, an interrupt)
   FirmwareHang,  // no STEP_DONE within the lockstep timeout
   FirmwareGone,  // the link closed: the firmware exited or crashed
   LinkError,
@@ -58,20 +63,25 @@ struct StopRecord {
 class ClosedLoop {
  public:
   // `in_process`: a firmware on the other end of `link` in this thread (polled at each stop);
-  // nullptr for a firmware in another process or on a board. `log` (optional) gets every frame.
+  // nullptr for a firmware in another process or on a board. The scenario's faults are
+  // registered at the boundaries first.
   ClosedLoop(const ClosedLoopDef& def, const fwif::Catalogue& catalogue, fwif::Transport& link,
-             fwlink::LinkedFirmware* in_process = nullptr, fwif::FrameLog* log = nullptr);
+             fwlink::LinkedFirmware* in_process = nullptr);
 
-  // Runs until simulated time `end` (or a firmware failure); may be called again to go on.
+  // Registers a tap: it observes every stop from now on, after the taps registered before it,
+  // and must outlive the loop's runs.
+  void addTap(StopTap& tap) { taps_.push_back(&tap); }
+  // Where interceptors register (after the scenario's faults, which come first).
+  faults::Boundaries& boundaries() { return boundaries_; }
+
+  // Runs until simulated time `end`, a firmware failure or a tap's end condition; may be called
+  // again to go on. The stop at which the firmware failed is observed too (with the frames it
+  // sent before), and so is the stop at which a tap ended the run.
   LoopEnd runUntil(SimTime end);
-  // Runs to the next stop, or to `end` when none comes first; `stopped` says which. After a
-  // stop, lastStop() describes it (valid until the next call), also the stop at which the
-  // firmware failed (then with the frames it sent before). A failure ends the run.
-  LoopEnd next(SimTime end, bool& stopped);
   const StopRecord& lastStop() const { return stop_; }
 
   const plant::Plant& plant() const { return plant_; }
-  const FirmwareView& firmware() const { return view_; }
+  const FirmwareState& firmware() const { return state_; }
   const std::vector<plant::PlantEvent>& events() const { return events_; }  // every plant event so far
   const faults::FaultInjector& faults() const { return faults_; }
   SimTime lastReached() const { return lockstep_.lastReached(); }
@@ -79,6 +89,7 @@ class ClosedLoop {
 
  private:
   LoopEnd exchange(SimTime t);
+  bool notifyTaps();  // true: a tap ends the run
   void stepPlant();
 
   const fwif::Catalogue& catalogue_;
@@ -86,10 +97,10 @@ class ClosedLoop {
   sensors::SensorSuite sensors_;
   fwif::LockstepBench lockstep_;
   faults::FaultInjector faults_;
-  fwif::CanFrame reset_frame_;              // BENCH_CONTROL Reset, for firmware-reset faults
-  std::vector<sensors::SensorSample> samples_;  // this step's samples after the faults
+  faults::Boundaries boundaries_;
+  std::vector<StopTap*> taps_;
+  std::vector<sensors::SensorSample> samples_;  // this step's samples after the interceptors
   fwlink::LinkedFirmware* in_process_;
-  fwif::FrameLog* log_;
   SimTime step_;
   SimTime wakeup_ = SimTime::us(0);  // the firmware's next wake-up (first stop at t = 0)
   SimTime exchanged_at_ = SimTime::min();
@@ -97,7 +108,7 @@ class ClosedLoop {
   std::vector<plant::PlantEvent> events_;
   std::size_t events_reported_ = 0;  // events_ up to here went out with an earlier stop
   StopRecord stop_;
-  FirmwareView view_;
+  FirmwareState state_;
 };
 
 }  // namespace hil::bench

@@ -1,8 +1,9 @@
 #pragma once
-// One bench run of a scenario: builds the plant, the sensors, the link and the firmware (the
-// in-process reference firmware, or a program started with the link URL), runs the closed loop
-// feeding every stop to the checks, ends at the scenario's duration, a while after the firmware
-// reports Standby, or at a firmware failure, and returns the verdict with its evidence.
+// One bench run of a scenario: attaches the firmware (bench/firmware_attachment.hpp), builds the
+// closed loop with the scenario's faults at its boundaries, registers the taps — the checks,
+// the trajectory, the frame log, the progress line and the end conditions (Standby for a
+// while, an interrupt) — runs to the scenario's duration, an end condition or a firmware
+// failure, and returns the verdict with its evidence.
 
 #include <csignal>
 #include <cstdint>
@@ -12,27 +13,11 @@
 
 #include "bench/checks/check.hpp"
 #include "bench/scenario.hpp"
-#include "fault_injection/injector.hpp"
+#include "bench/taps/trajectory_tap.hpp"
+#include "bench/verdict.hpp"
+#include "fault_injection/fault_schedule.hpp"
 
 namespace hil::bench {
-
-enum class Verdict : std::uint8_t {
-  Pass,   // every check passed
-  Fail,   // a check failed
-  Hang,   // the firmware stopped answering (no STEP_DONE within the lockstep timeout)
-  Crash,  // the firmware went away (its process exited, the link closed)
-  Error,  // the bench's own infrastructure failed
-};
-std::string_view toString(Verdict v);
-int exitStatus(Verdict v);  // 0 pass, 1 fail/hang/crash, 3 error
-
-// What the trajectory picture draws.
-struct Trajectory {
-  std::vector<Eigen::Vector2d> truth, estimate;  // m, sampled every 100 ms
-  std::vector<Eigen::Vector2d> balls_at_start, captures, serve_starts, fault_starts;
-  Eigen::Vector2d final_position{0.0, 0.0};
-  double final_heading = 0.0;
-};
 
 struct RunResult {
   Verdict verdict = Verdict::Pass;

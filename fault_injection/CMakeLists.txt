@@ -2,6 +2,7 @@
 find_package(yaml-cpp REQUIRED)
 
 hil_add_module(fault_injection
-  SOURCES campaign.cpp fault_def.cpp injector.cpp window_clock.cpp
+  SOURCES actuator_faults.cpp campaign.cpp fault_def.cpp fault_schedule.cpp frame_faults.cpp injector.cpp sensor_faults.cpp
+    window_clock.cpp
   PUBLIC_DEPS hil::sensors hil::firmware_iface
   PRIVATE_DEPS yaml-cpp)

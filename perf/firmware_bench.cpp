@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "bench/closed_loop.hpp"
+#include "bench/taps/frame_log_tap.hpp"
 #include "firmware/core/axis_kalman.hpp"
 #include "firmware/core/firmware.hpp"
 #include "firmware/core/nn_pid.hpp"
@@ -48,7 +49,9 @@ std::vector<Stop> recordMission() {
     auto fw_end = hub.open("fw");
     const fwif::Catalogue cat = fwif::Catalogue::robot();
     fwlink::LinkedFirmware fw(*fw_end);
-    bench::ClosedLoop loop(def, cat, *bench_end, &fw, &log);
+    bench::ClosedLoop loop(def, cat, *bench_end, &fw);
+    bench::FrameLogTap log_tap(log);
+    loop.addTap(log_tap);
     loop.runUntil(SimTime::seconds(120.0));
     log.flush();
   }

@@ -1,7 +1,7 @@
 #pragma once
-// A check (an oracle) reads the run stop by stop — what the firmware sent, what it was sent, the
-// plant's truth and events — and at the end says pass or fail against its budget, with evidence:
-// when, what value, which frame. Checks read; they never change the run.
+// A check (an oracle) is a tap: it reads the run stop by stop — what the firmware sent, what it
+// was sent, the plant's truth and events — and at the end says pass or fail against its
+// budget, with evidence: when, what value, which frame. Checks read; they never change the run.
 
 #include <cstdint>
 #include <map>
@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "bench/actuation.hpp"
+#include "bench/tap.hpp"
 #include "common/sim_time.hpp"
 #include "firmware_iface/bench_signals.hpp"
 #include "firmware_iface/can_frame.hpp"
@@ -22,15 +22,6 @@ namespace hil::bench {
 // FW_STATE.State values (robot.dbc's value table) the checks and the run loop look for.
 inline constexpr double kStateScan = 2.0;
 inline constexpr double kStateStandby = 7.0;
-
-struct Observation {
-  SimTime t;
-  const plant::Truth& truth;                       // at t
-  std::span<const plant::PlantEvent> events;       // since the previous stop
-  std::span<const DecodedFrame> from_firmware;     // in arrival order
-  std::size_t frames_to_firmware = 0;              // sensor frames delivered before SYNC(t)
-  std::span<const fwif::CanFrame* const> undecodable;  // firmware frames the catalogue could not decode
-};
 
 struct Evidence {
   SimTime t;
@@ -47,10 +38,8 @@ struct CheckResult {
   std::map<std::string, double> metrics;   // measured values for the report
 };
 
-class Check {
+class Check : public StopTap {
  public:
-  virtual ~Check() = default;
-  virtual void observe(const Observation& o) = 0;
   // The run ended at `end` (early, or with a firmware failure when `firmware_failed`).
   virtual CheckResult finish(SimTime end, bool firmware_failed) = 0;
 };

@@ -20,7 +20,7 @@ class LatencyCheck final : public Check {
   void observe(const Observation& o) override {
     bool commanded = false;
     for (const DecodedFrame& d : o.from_firmware) commanded = commanded || d.group == fwif::Group::WheelCmd;
-    if (o.frames_to_firmware > 0) waiting_.push_back(o.t);
+    if (!o.to_firmware.empty()) waiting_.push_back(o.t);
     if (!commanded) return;
     for (const SimTime since : waiting_) {
       const SimTime l = o.t - since;

@@ -16,6 +16,8 @@ struct Feed {
   std::vector<fwif::CanFrame> frames;  // stable storage for the frames decoded below
   std::vector<DecodedFrame> decoded;
   std::vector<plant::PlantEvent> events;
+  std::vector<fwif::CanFrame> sensor_frames;  // what the firmware was sent at the stop
+  FirmwareState state;
 
   Feed() {
     truth.storage.track_capacity = 8;
@@ -27,8 +29,9 @@ struct Feed {
     frames.push_back(f);
     decoded.push_back({g, v, &frames.back()});
   }
-  void at(Check& c, SimTime t, std::size_t sensor_frames = 0) {
-    c.observe({t, truth, events, decoded, sensor_frames});
+  void at(Check& c, SimTime t, std::size_t sent = 0) {
+    sensor_frames.assign(sent, fwif::CanFrame{});
+    c.observe({t, truth, events, decoded, sensor_frames, {}, {}, state});
     decoded.clear();
     events.clear();
   }
@@ -211,7 +214,7 @@ TEST(Checks, ProtocolFailsUndecodableFirmwareFrames) {
   junk.id = 0x7A0;
   junk.len = 8;
   const fwif::CanFrame* bad[] = {&junk};
-  c->observe({SimTime::s(1), f.truth, {}, {}, 0, bad});
+  c->observe({SimTime::s(1), f.truth, {}, {}, {}, bad, {}, f.state});
   const CheckResult r = c->finish(SimTime::s(1), false);
   EXPECT_FALSE(r.passed);
   EXPECT_EQ(r.evidence.at(0).frame, "7A0#0000000000000000");

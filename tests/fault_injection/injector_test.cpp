@@ -46,21 +46,30 @@ struct Output {
   SensorSample s;
 };
 
+// An injector attached to its own boundaries, as the run loop holds one.
+struct Injected {
+  FaultInjector inj;
+  Boundaries at;
+  Injected(const std::vector<FaultDef>& faults, std::uint64_t seed, const fwif::CanFrame& reset = {}) : inj(faults, seed, reset) {
+    inj.attach(at);
+  }
+  void advance(SimTime t, const plant::Truth& truth, std::span<const plant::PlantEvent> events) { at.afterStep(t, truth, events); }
+  const std::vector<AppliedWindow>& windows() const { return inj.windows(); }
+};
+
 // Runs 0..10 s through an injector with `faults`; returns what came out.
-std::vector<Output> run(const std::vector<FaultDef>& faults, FaultInjector* keep = nullptr) {
-  FaultInjector inj(faults, 42);
+std::vector<Output> run(const std::vector<FaultDef>& faults, std::vector<AppliedWindow>* windows = nullptr) {
+  Injected inj(faults, 42);
   plant::Truth truth;
   std::vector<Output> out;
-  std::vector<SensorSample> buf;
   for (SimTime t; t < SimTime::s(10); t += SimTime::ms(1)) {
     truth.time = t;
     inj.advance(t, truth, {});
-    buf.clear();
-    const auto in = samplesAt(t);
-    inj.sensors(in, t, buf);
+    std::vector<SensorSample> buf = samplesAt(t);
+    inj.at.samples(t, buf);
     for (auto& s : buf) out.push_back(Output{t, std::move(s)});
   }
-  if (keep) *keep = inj;
+  if (windows) *windows = inj.windows();
   return out;
 }
 
@@ -99,7 +108,7 @@ void othersUntouched(const std::vector<Output>& faulty) {
 }
 
 TEST(FaultInjector, WithoutFaultsPassesEverythingThroughUnchanged) {
-  FaultInjector none({}, 1);
+  FaultInjector none({}, 1, {});
   EXPECT_TRUE(none.empty());
   const auto a = run({}), b = run({});
   ASSERT_EQ(a.size(), 5000u);
@@ -107,35 +116,35 @@ TEST(FaultInjector, WithoutFaultsPassesEverythingThroughUnchanged) {
 }
 
 TEST(FaultInjector, AWindowOpensAndClosesAtItsScheduledTime) {
-  FaultInjector inj({}, 1);
-  run({window(Target::Gnss, Mode::Dropout)}, &inj);
-  ASSERT_EQ(inj.windows().size(), 1u);
-  EXPECT_EQ(inj.windows()[0].opened, SimTime::s(2));
-  EXPECT_EQ(inj.windows()[0].closed, SimTime::s(5));
+  std::vector<AppliedWindow> w;
+  run({window(Target::Gnss, Mode::Dropout)}, &w);
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_EQ(w[0].opened, SimTime::s(2));
+  EXPECT_EQ(w[0].closed, SimTime::s(5));
   FaultDef p = window(Target::Gnss, Mode::Dropout, 1.0, 0.5);
   p.schedule.kind = ScheduleDef::Kind::Periodic;
   p.schedule.period = SimTime::s(3);
-  run({p}, &inj);
-  ASSERT_EQ(inj.windows().size(), 3u);  // 1, 4, 7 s
-  EXPECT_EQ(inj.windows()[2].opened, SimTime::s(7));
-  EXPECT_EQ(inj.windows()[2].closed, SimTime::ms(7500));
+  run({p}, &w);
+  ASSERT_EQ(w.size(), 3u);  // 1, 4, 7 s
+  EXPECT_EQ(w[2].opened, SimTime::s(7));
+  EXPECT_EQ(w[2].closed, SimTime::ms(7500));
 }
 
 TEST(FaultInjector, RandomWindowsAreSeededAndEventWindowsFollowTheEvent) {
   FaultDef r = window(Target::Imu, Mode::Dropout, 0.0, 0.2);
   r.schedule.kind = ScheduleDef::Kind::Random;
   r.schedule.rate_per_s = 1.0;
-  FaultInjector a({}, 1), b({}, 1);
+  std::vector<AppliedWindow> a, b;
   run({r}, &a);
   run({r}, &b);
-  ASSERT_GT(a.windows().size(), 2u);
-  ASSERT_EQ(a.windows().size(), b.windows().size());
-  for (std::size_t i = 0; i < a.windows().size(); ++i) EXPECT_EQ(a.windows()[i].opened, b.windows()[i].opened);
+  ASSERT_GT(a.size(), 2u);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) EXPECT_EQ(a[i].opened, b[i].opened);
   FaultDef e = window(Target::Gnss, Mode::Dropout, 0.5, 1.0);
   e.schedule.kind = ScheduleDef::Kind::OnEvent;
   e.schedule.event = ScheduleDef::Event::BallCaptured;
   e.schedule.nth = 2;
-  FaultInjector inj({e}, 1);
+  Injected inj({e}, 1);
   plant::Truth truth;
   plant::PlantEvent cap;
   cap.kind = plant::EventKind::BallCaptured;
@@ -281,35 +290,34 @@ TEST(FaultInjector, FrameFaultsHitTheirIdentifierOrEverythingAndOnlyInTheWindow)
   FaultDef drop = window(Target::ToFirmware, Mode::Drop);
   drop.frame_id = 0x100;
   FaultDef dup = window(Target::FromFirmware, Mode::Duplicate);
-  FaultInjector inj({drop, dup}, 3);
+  Injected inj({drop, dup}, 3);
   plant::Truth truth;
-  fwif::CanFrame reset;
   inj.advance(SimTime::s(1), truth, {});
   auto a = frames(), b = frames();
-  inj.toFirmware(a, SimTime::s(1), reset);
-  inj.fromFirmware(b, SimTime::s(1));
+  inj.at.toFirmware(SimTime::s(1), a);
+  inj.at.fromFirmware(SimTime::s(1), b);
   EXPECT_EQ(a.size(), 3u);
   EXPECT_EQ(b.size(), 3u);
   inj.advance(SimTime::s(3), truth, {});
   a = frames(), b = frames();
-  inj.toFirmware(a, SimTime::s(3), reset);
-  inj.fromFirmware(b, SimTime::s(3));
+  inj.at.toFirmware(SimTime::s(3), a);
+  inj.at.fromFirmware(SimTime::s(3), b);
   ASSERT_EQ(a.size(), 1u);
   EXPECT_EQ(a[0].id, 0x110u);
   EXPECT_EQ(b.size(), 6u);
-  FaultInjector corrupt({window(Target::ToFirmware, Mode::Corrupt)}, 3);
+  Injected corrupt({window(Target::ToFirmware, Mode::Corrupt)}, 3);
   corrupt.advance(SimTime::s(3), truth, {});
   auto c = frames();
-  corrupt.toFirmware(c, SimTime::s(3), reset);
+  corrupt.at.toFirmware(SimTime::s(3), c);
   for (const auto& x : c) {
     int bits = 0;
     for (int i = 0; i < 8; ++i) bits += __builtin_popcount(x.data[static_cast<std::size_t>(i)]);
     EXPECT_EQ(bits, 1);  // exactly one bit flipped in an all-zero payload
   }
-  FaultInjector off({window(Target::ToFirmware, Mode::BusOff)}, 3);
+  Injected off({window(Target::ToFirmware, Mode::BusOff)}, 3);
   off.advance(SimTime::s(3), truth, {});
   auto d = frames();
-  off.toFirmware(d, SimTime::s(3), reset);
+  off.at.toFirmware(SimTime::s(3), d);
   EXPECT_TRUE(d.empty());
 }
 
@@ -317,16 +325,15 @@ TEST(FaultInjector, FrameDelayAndReorderKeepEveryFrameButChangeWhenAndInWhichOrd
   FaultDef delay = window(Target::ToFirmware, Mode::Delay);
   delay.delay = SimTime::ms(20);
   delay.frame_id = 0x100;
-  FaultInjector inj({delay}, 3);
+  Injected inj({delay}, 3);
   plant::Truth truth;
-  fwif::CanFrame reset;
   std::vector<std::pair<SimTime, std::uint32_t>> seen;
   for (SimTime t = SimTime::ms(4990); t <= SimTime::ms(5040); t += SimTime::ms(5)) {
     inj.advance(t, truth, {});
     std::vector<fwif::CanFrame> f(2);
     f[0].id = 0x100, f[1].id = 0x110;
     f[0].data[0] = static_cast<std::uint8_t>(t.count() / 5000);
-    inj.toFirmware(f, t, reset);
+    inj.at.toFirmware(t, f);
     for (const auto& x : f) seen.push_back({t, x.id == 0x100 ? 0x100u + x.data[0] : x.id});
   }
   // 0x100 sent at 4.990 and 4.995 s (window open until 5 s) arrives 20 ms late; after 5 s on time.
@@ -338,11 +345,11 @@ TEST(FaultInjector, FrameDelayAndReorderKeepEveryFrameButChangeWhenAndInWhichOrd
   EXPECT_EQ(std::count(seen.begin(), seen.end(), std::pair{SimTime::ms(5000), 0x100u + 1000u % 256u}), 1);
   FaultDef reorder = window(Target::FromFirmware, Mode::Reorder);
   reorder.probability = 1.0;
-  FaultInjector r({reorder}, 3);
+  Injected r({reorder}, 3);
   r.advance(SimTime::s(3), truth, {});
   std::vector<fwif::CanFrame> f(4);
   for (std::size_t i = 0; i < 4; ++i) f[i].id = static_cast<std::uint32_t>(0x200 + i);
-  r.fromFirmware(f, SimTime::s(3));
+  r.at.fromFirmware(SimTime::s(3), f);
   ASSERT_EQ(f.size(), 4u);
   EXPECT_EQ(f[0].id, 0x201u);
   EXPECT_EQ(f[1].id, 0x200u);
@@ -356,23 +363,23 @@ TEST(FaultInjector, ActuatorFaultsChangeTheCommandsAsObeyedAndResetIsSentOncePer
   weak.magnitude = 0.5;
   FaultDef jam = window(Target::ServeMechanism, Mode::Jam);
   FaultDef reset = window(Target::Firmware, Mode::Reset);
-  FaultInjector inj({stall, weak, jam, reset}, 1);
-  plant::Truth truth;
-  inj.advance(SimTime::s(1), truth, {});
-  EXPECT_EQ(inj.wheels({100, 100}).left_rpm, 100);
-  EXPECT_TRUE(inj.mechanisms({true, true, true, true}).feed);
-  inj.advance(SimTime::s(2), truth, {});
-  const plant::WheelCommand w = inj.wheels({100, 100});
-  EXPECT_EQ(w.left_rpm, 0.0);
-  EXPECT_EQ(w.right_rpm, 50.0);
-  const plant::MechanismCommand m = inj.mechanisms({true, true, true, true});
-  EXPECT_FALSE(m.feed);
-  EXPECT_TRUE(m.brush && m.turntable && m.serve_wheel);
   fwif::CanFrame r;
   r.id = 0x011;
+  Injected inj({stall, weak, jam, reset}, 1, r);
+  plant::Truth truth;
+  inj.advance(SimTime::s(1), truth, {});
+  EXPECT_EQ(inj.at.wheels({100, 100}).left_rpm, 100);
+  EXPECT_TRUE(inj.at.mechanisms({true, true, true, true}).feed);
+  inj.advance(SimTime::s(2), truth, {});
+  const plant::WheelCommand w = inj.at.wheels({100, 100});
+  EXPECT_EQ(w.left_rpm, 0.0);
+  EXPECT_EQ(w.right_rpm, 50.0);
+  const plant::MechanismCommand m = inj.at.mechanisms({true, true, true, true});
+  EXPECT_FALSE(m.feed);
+  EXPECT_TRUE(m.brush && m.turntable && m.serve_wheel);
   std::vector<fwif::CanFrame> f;
-  inj.toFirmware(f, SimTime::s(2), r);
-  inj.toFirmware(f, SimTime::s(2), r);
+  inj.at.toFirmware(SimTime::s(2), f);
+  inj.at.toFirmware(SimTime::s(2), f);
   ASSERT_EQ(f.size(), 1u);
   EXPECT_EQ(f[0].id, 0x011u);
 }

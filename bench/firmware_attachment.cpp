@@ -1,0 +1,112 @@
+#include "bench/firmware_attachment.hpp"
+
+#include <unistd.h>
+
+#include <fstream>
+
+#include "common/error.hpp"
+#include "common/hash.hpp"
+#include "firmware/targets/link/linked_firmware.hpp"
+#include "firmware_iface/link_url.hpp"
+
+namespace hil::bench {
+namespace {
+
+using namespace std::chrono_literals;
+
+std::uint64_t fileHash(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  Fnv1a h;
+  char buf[1 << 16];
+  while (in.read(buf, sizeof buf) || in.gcount() > 0) h.bytes(buf, static_cast<std::size_t>(in.gcount()));
+  return h.digest();
+}
+
+// The program's arguments with "{link}" replaced by `url` (appended when absent).
+std::vector<std::string> commandWithLink(const std::string& command, const std::string& url) {
+  std::vector<std::string> argv = splitCommand(command);
+  bool substituted = false;
+  for (std::string& a : argv)
+    if (const auto at = a.find("{link}"); at != std::string::npos) {
+      a.replace(at, 6, url);
+      substituted = true;
+    }
+  if (!substituted) argv.push_back(url);
+  if (argv.size() < 2) throw ConfigError("firmware", "exec: needs a program");
+  return argv;
+}
+
+}  // namespace
+
+AttachedFirmware::AttachedFirmware(const FirmwareSpec& spec, const std::filesystem::path& out) {
+  if (spec.kind == FirmwareSpec::Kind::Reference) startInProcess();
+  else startProgram(spec, out);
+}
+
+AttachedFirmware::~AttachedFirmware() {
+  child_.reset();  // killed before its link goes
+  if (!socket_path_.empty()) ::unlink(socket_path_.c_str());
+}
+
+void AttachedFirmware::startInProcess() {
+  link_ = hub_.open("firmware");
+  firmware_end_ = hub_.open("firmware");
+  in_process_ = std::make_unique<fwlink::LinkedFirmware>(*firmware_end_);
+  identity_ = "hilbench reference firmware, in-process over inproc://firmware";
+  hash_ = fileHash("/proc/self/exe");
+}
+
+std::string AttachedFirmware::openLink(const std::string& link) {
+  if (link == "unix" || link.rfind("unix?", 0) == 0) {  // "unix?spin_us=50": both ends spin
+    socket_path_ = "/tmp/hilbench-" + std::to_string(::getpid()) + ".sock";
+    const std::string url = "unix://" + socket_path_ + (link.size() > 4 ? link.substr(4) : "");
+    const fwif::LinkUrl parsed = fwif::LinkUrl::parse(url);
+    parsed.allowOnly({"spin_us"});
+    spin_ = std::chrono::microseconds(parsed.number("spin_us", 0, 0, 1000000));
+    listener_ = std::make_unique<fwif::UnixListener>(socket_path_);
+    return url;
+  }
+  if (link.rfind("socketcan://", 0) == 0) {
+    try {
+      link_ = fwif::openTransport(link);
+    } catch (const fwif::TransportError& e) {
+      throw ConfigError("link", e.what());
+    }
+    on_bus_ = true;
+    return link;
+  }
+  throw ConfigError("link", "'" + link + "': an exec firmware attaches over unix or socketcan://");
+}
+
+void AttachedFirmware::startProgram(const FirmwareSpec& spec, const std::filesystem::path& out) {
+  const std::string url = openLink(spec.link);
+  const std::vector<std::string> argv = commandWithLink(spec.command, url);
+  try {
+    child_ = std::make_unique<ChildProcess>(argv, out.empty() ? "" : (out / "firmware.stderr.log").string());
+  } catch (const std::runtime_error& e) {
+    throw ConfigError("firmware", e.what());
+  }
+  identity_ = spec.command + " over " + url;
+  hash_ = fileHash(findProgram(argv[0]));
+  if (listener_) awaitConnection(url);
+}
+
+void AttachedFirmware::awaitConnection(const std::string& url) {
+  for (int waited = 0; waited < 100 && !link_; ++waited) {  // 10 s for the firmware to connect
+    if (auto accepted = listener_->accept(100ms)) {
+      accepted->setSpin(spin_);
+      link_ = std::move(accepted);
+    } else if (!child_->running()) {
+      break;
+    }
+  }
+  if (!link_) failure_ = "the firmware did not connect to " + url + (child_->running() ? " within 10 s" : " (it exited)");
+}
+
+void AttachedFirmware::adjust(fwif::LockstepOptions& lockstep) const {
+  if (!on_bus_) return;
+  lockstep.first_sync_retry = std::chrono::milliseconds(100);  // until the firmware is listening
+  lockstep.first_step_timeout = std::chrono::milliseconds(10000);
+}
+
+}  // namespace hil::bench

@@ -1,0 +1,64 @@
+#pragma once
+// The firmware under test on the far end of the bench's link, in one place: the in-process
+// reference firmware over inproc://, or a program started with the link's URL — listening on a
+// unix:// socket the bench creates (waiting up to 10 s for it to connect) or on a CAN bus
+// (socketcan://). Later attachments (QEMU, a board) go here too. It knows what ran (in words,
+// and the hash of its executable) and what its link needs from lockstep. On destruction a child
+// process is stopped before its link goes.
+
+#include <chrono>
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "bench/firmware_process.hpp"
+#include "bench/scenario.hpp"
+#include "firmware_iface/inproc_transport.hpp"
+#include "firmware_iface/lockstep.hpp"
+#include "firmware_iface/transport.hpp"
+#include "firmware_iface/unix_transport.hpp"
+
+namespace hil::fwlink {
+class LinkedFirmware;
+}
+
+namespace hil::bench {
+
+class AttachedFirmware {
+ public:
+  // Starts the firmware `spec` names; its stderr goes to `out`/firmware.stderr.log (`out`
+  // empty: nowhere kept). Throws ConfigError when it cannot start (a bad link, no program); a
+  // program that starts but never connects is no error: connected() is false, failure() says why.
+  explicit AttachedFirmware(const FirmwareSpec& spec, const std::filesystem::path& out = {});
+  ~AttachedFirmware();
+  AttachedFirmware(const AttachedFirmware&) = delete;
+  AttachedFirmware& operator=(const AttachedFirmware&) = delete;
+
+  bool connected() const { return link_ != nullptr; }
+  fwif::Transport& link() { return *link_; }  // only when connected()
+  fwlink::LinkedFirmware* inProcess() { return in_process_.get(); }  // nullptr: another process
+  const std::string& identity() const { return identity_; }          // what ran, over which link
+  std::uint64_t hash() const { return hash_; }                        // FNV-1a of its executable
+  const std::string& failure() const { return failure_; }            // why it never connected
+  // What the link needs from lockstep: on a bus the first SYNC is repeated until it is heard.
+  void adjust(fwif::LockstepOptions& lockstep) const;
+
+ private:
+  void startInProcess();
+  void startProgram(const FirmwareSpec& spec, const std::filesystem::path& out);
+  std::string openLink(const std::string& link);  // the URL the program is given
+  void awaitConnection(const std::string& url);
+
+  fwif::InprocHub hub_;
+  std::unique_ptr<fwif::Transport> link_, firmware_end_;
+  std::unique_ptr<fwlink::LinkedFirmware> in_process_;
+  std::unique_ptr<fwif::UnixListener> listener_;
+  std::unique_ptr<ChildProcess> child_;
+  std::string socket_path_, identity_, failure_;
+  std::chrono::microseconds spin_{0};
+  std::uint64_t hash_ = 0;
+  bool on_bus_ = false;
+};
+
+}  // namespace hil::bench

@@ -1,0 +1,27 @@
+#pragma once
+// What the firmware has told the bench, decoded once per frame by the closed loop: each frame
+// with its group and values (for taps that look at every frame), and the latest of each report
+// (state with the time it was entered, pose estimate, loop timing) with the command counts.
+
+#include <cstdint>
+#include <optional>
+
+#include "common/sim_time.hpp"
+#include "firmware_iface/bench_signals.hpp"
+#include "firmware_iface/can_frame.hpp"
+
+namespace hil::bench {
+
+struct DecodedFrame {
+  fwif::Group group;
+  fwif::GroupValues values;
+  const fwif::CanFrame* frame;  // the frame itself, for evidence
+};
+
+struct FirmwareState {
+  std::optional<fwif::GroupValues> state, pose, loop_timing;  // the latest FW_STATE, POSE_EST, LOOP_TIMING
+  SimTime state_since;  // when FW_STATE.State last changed (valid with `state`)
+  std::uint64_t wheel_commands = 0, mech_commands = 0, unknown_frames = 0, bad_frames = 0;
+};
+
+}  // namespace hil::bench
