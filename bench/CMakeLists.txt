@@ -29,6 +29,7 @@ hil_add_module(bench
     outcome.cpp
     report.cpp
     run.cpp
+    run_report.cpp
     scenario.cpp
     sensor_frames.cpp
     taps/end_conditions.cpp

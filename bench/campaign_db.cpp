@@ -76,7 +76,7 @@ void CampaignDb::insert(const RunRecord& r) {
     q.text(4, r.fault_kind);
     q.text(5, r.faults_yaml);
     sqlite3_bind_int64(q.s, 6, static_cast<sqlite3_int64>(r.seed));
-    q.text(7, r.summary.verdict);
+    q.text(7, std::string(toString(r.summary.verdict)));
     q.text(8, r.reason);
     q.text(9, nlohmann::json(r.summary.failed_checks).dump());
     q.text(10, nlohmann::json(r.summary.metrics).dump());
@@ -106,7 +106,9 @@ std::vector<RunRecord> CampaignDb::all() const {
     r.fault_kind = q.col(3);
     r.faults_yaml = q.col(4);
     r.seed = static_cast<std::uint64_t>(sqlite3_column_int64(q.s, 5));
-    r.summary.verdict = q.col(6);
+    const std::optional<Verdict> verdict = verdictNamed(q.col(6));
+    if (!verdict) throw std::runtime_error(path_ + ": run " + r.id + ": unknown verdict '" + q.col(6) + "'");
+    r.summary.verdict = *verdict;
     r.reason = q.col(7);
     r.summary.failed_checks = nlohmann::json::parse(q.col(8)).get<std::vector<std::string>>();
     r.summary.metrics = nlohmann::json::parse(q.col(9)).get<std::map<std::string, double>>();

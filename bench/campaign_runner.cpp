@@ -7,10 +7,10 @@
 #include <memory>
 #include <thread>
 
-#include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
 
 #include "bench/firmware_process.hpp"
+#include "bench/run_report.hpp"
 #include "bench/scenario.hpp"
 #include "common/error.hpp"
 
@@ -43,25 +43,19 @@ RunRecord record(const Worker& w, int status) {
   r.seed = w.spec.seed;
   r.report_dir = w.dir.string();
   r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - w.started).count();
-  std::ifstream in(w.dir / "report.json");
-  nlohmann::json j;
   try {
-    if (!in) throw std::runtime_error("no report");
-    in >> j;
-  } catch (const std::exception&) {  // the worker itself died: the bench could not run this
-    r.summary.verdict = "error";
-    r.reason = "the bench worker exited with status " + std::to_string(status) + " and no report";
-    return r;
+    const ReportedRun rep = readReport(w.dir / "report.json");
+    r.summary = rep.summary;
+    r.reason = rep.reason;
+    r.firmware = rep.firmware;
+    r.firmware_hash = rep.firmware_hash;
+    r.sim_s = rep.sim_s;
+  } catch (const ReportError& e) {  // no report (the worker itself died) or an unreadable one
+    r.summary.verdict = Verdict::Error;
+    r.reason = std::filesystem::exists(w.dir / "report.json")
+                   ? e.what()
+                   : "the bench worker exited with status " + std::to_string(status) + " and no report";
   }
-  r.summary.verdict = j.value("verdict", "error");
-  r.reason = j.value("reason", "");
-  for (const auto& c : j["checks"])
-    if (!c.value("passed", false)) r.summary.failed_checks.push_back(c.value("name", ""));
-  for (const auto& [k, v] : j["metrics"].items())
-    if (v.is_number()) r.summary.metrics[k] = v.get<double>();
-  r.firmware = j["firmware"].value("identity", "");
-  r.firmware_hash = j["firmware"].value("hash", "");
-  r.sim_s = j.value("sim_time_s", 0.0);
   return r;
 }
 
@@ -149,7 +143,7 @@ CampaignProgress runCampaign(const faults::CampaignSpec& spec, const CampaignOpt
       const RunRecord r = record(workers[i], status);
       db.insert(r);
       ++p.ran;
-      ++bar.counts[r.summary.verdict];
+      ++bar.counts[std::string(toString(r.summary.verdict))];
       workers.erase(workers.begin() + static_cast<std::ptrdiff_t>(i));
       finished_one = true;
     }

@@ -4,18 +4,12 @@
 #include <fstream>
 #include <sstream>
 
-#include <nlohmann/json.hpp>
 
+#include "bench/run_report.hpp"
 #include "bench/trajectory_picture.hpp"
 
 namespace hil::bench {
 namespace {
-
-std::string hex(std::uint64_t v) {
-  char b[20];
-  std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(v));
-  return b;
-}
 
 
 void writeFile(const std::filesystem::path& p, const std::string& text) {
@@ -24,7 +18,6 @@ void writeFile(const std::filesystem::path& p, const std::string& text) {
   if (!out.flush()) throw std::runtime_error(p.string() + ": cannot write");
 }
 
-double rtf(const RunResult& r) { return r.wall_seconds > 0.0 ? r.reached.toSeconds() / r.wall_seconds : 0.0; }
 
 }  // namespace
 
@@ -44,39 +37,6 @@ std::string xmlEscape(const std::string& s) {
   return out;
 }
 
-std::string reportJson(const Scenario& s, const RunResult& r) {
-  nlohmann::ordered_json j;
-  j["schema"] = "hilbench.report/1";
-  j["verdict"] = std::string(toString(r.verdict));
-  j["reason"] = r.reason;
-  j["scenario"] = {{"name", s.name}, {"description", s.description}, {"files", s.files}, {"hash", hex(s.hash)}};
-  j["seed"] = s.seed;
-  j["firmware"] = {{"identity", r.firmware}, {"hash", hex(r.firmware_hash)}};
-  j["sim_time_s"] = r.reached.toSeconds();
-  j["wall_time_s"] = r.wall_seconds;
-  j["real_time_factor"] = rtf(r);
-  j["lockstep_stops"] = r.stops;
-  nlohmann::ordered_json checks = nlohmann::ordered_json::array(), metrics = nlohmann::ordered_json::object();
-  for (const CheckResult& c : r.checks) {
-    nlohmann::ordered_json e = nlohmann::ordered_json::array();
-    for (const Evidence& ev : c.evidence) e.push_back({{"t_s", ev.t.toSeconds()}, {"what", ev.what}, {"frame", ev.frame}});
-    nlohmann::ordered_json m = nlohmann::ordered_json::object();
-    for (const auto& [k, v] : c.metrics) {
-      m[k] = v;
-      metrics[c.name + "." + k] = v;
-    }
-    checks.push_back({{"name", c.name}, {"passed", c.passed}, {"budget", c.budget}, {"summary", c.summary}, {"evidence", e}, {"metrics", m}});
-  }
-  j["checks"] = checks;
-  nlohmann::ordered_json faults = nlohmann::ordered_json::array();
-  for (const faults::AppliedWindow& w : r.fault_windows)
-    faults.push_back({{"fault", w.fault}, {"opened_s", w.opened.toSeconds()},
-                      {"closed_s", w.closed == SimTime::max() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(w.closed.toSeconds())}});
-  j["faults"] = faults;
-  j["metrics"] = metrics;
-  return j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n";
-}
-
 std::string junitXml(const Scenario& s, const RunResult& r) {
   int failures = r.verdict == Verdict::Hang || r.verdict == Verdict::Crash ? 1 : 0;
   const int errors = r.verdict == Verdict::Error ? 1 : 0;
@@ -88,7 +48,7 @@ std::string junitXml(const Scenario& s, const RunResult& r) {
   x << "  <testsuite name=\"" << xmlEscape(suite) << "\" tests=\"" << r.checks.size() + 1 << "\" failures=\"" << failures
     << "\" errors=\"" << errors << "\" time=\"" << r.wall_seconds << "\">\n";
   x << "    <properties><property name=\"seed\" value=\"" << s.seed << "\"/><property name=\"scenario_hash\" value=\""
-    << hex(s.hash) << "\"/><property name=\"firmware\" value=\"" << xmlEscape(r.firmware) << "\"/></properties>\n";
+    << hexHash(s.hash) << "\"/><property name=\"firmware\" value=\"" << xmlEscape(r.firmware) << "\"/></properties>\n";
   x << "    <testcase classname=\"" << xmlEscape(suite) << "\" name=\"firmware_alive\">";
   if (r.verdict == Verdict::Hang || r.verdict == Verdict::Crash)
     x << "<failure type=\"" << toString(r.verdict) << "\" message=\"" << xmlEscape(r.reason) << "\"/>";
@@ -112,7 +72,7 @@ std::string verdictTable(const Scenario& s, const RunResult& r) {
   std::ostringstream t;
   char b[256];
   std::snprintf(b, sizeof b, "%s (seed %llu): %.1f s simulated in %.2f s wall (%.0fx)\n", s.name.c_str(),
-                static_cast<unsigned long long>(s.seed), r.reached.toSeconds(), r.wall_seconds, rtf(r));
+                static_cast<unsigned long long>(s.seed), r.reached.toSeconds(), r.wall_seconds, realTimeFactor(r));
   t << b;
   for (const CheckResult& c : r.checks) {
     std::snprintf(b, sizeof b, "  %-4s %-10s ", c.passed ? "ok" : "FAIL", c.name.c_str());

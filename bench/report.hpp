@@ -1,8 +1,8 @@
 #pragma once
-// The files a run leaves for people and CI: report.json (schema "hilbench.report/1": verdict,
-// every check with budget, summary, evidence and metrics, seed, scenario files and hash,
-// firmware identity and hash, simulated and wall time, real-time factor), junit.xml (one
-// testcase per check plus one for the firmware's liveness), and the terminal's verdict table.
+// The files a run leaves for people and CI: report.json (bench/run_report.hpp: verdict, every
+// check with budget, summary, evidence and metrics, seed, scenario files and hash, firmware
+// identity and hash, simulated and wall time, real-time factor), junit.xml (one testcase per
+// check plus one for the firmware's liveness), and the terminal's verdict table.
 
 #include <filesystem>
 #include <string>
@@ -12,7 +12,6 @@
 
 namespace hil::bench {
 
-std::string reportJson(const Scenario& s, const RunResult& r);
 std::string junitXml(const Scenario& s, const RunResult& r);
 std::string verdictTable(const Scenario& s, const RunResult& r);  // for the terminal
 // Text for XML (and HTML) attributes and content: the five specials escaped, the control

@@ -29,6 +29,7 @@
 #include "bench/campaign_runner.hpp"
 #include "bench/report.hpp"
 #include "bench/run.hpp"
+#include "bench/run_report.hpp"
 #include "bench/scenario.hpp"
 #include "bench/yaml_reader.hpp"
 #include "common/error.hpp"

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "bench/checks/checks.hpp"
+#include "bench/checks/metrics.hpp"
 #include "common/units.hpp"
 
 namespace hil::bench {
@@ -52,7 +53,10 @@ class EstimatorCheck final : public Check {
     std::snprintf(b, sizeof b, "%llu estimates: mean %.3f m, max %.3f m (at %s), heading max %.4f rad",
                   static_cast<unsigned long long>(n_), mean, max_, formatSeconds(max_at_).c_str(), heading_max_);
     r_.summary = b;
-    r_.metrics = {{"samples", static_cast<double>(n_)}, {"mean_m", mean}, {"max_m", max_}, {"heading_max_rad", heading_max_}};
+    r_.metrics = {{"samples", static_cast<double>(n_)},
+                  {std::string(metric::kPoseErrorMean.name), mean},
+                  {std::string(metric::kPoseErrorMax.name), max_},
+                  {"heading_max_rad", heading_max_}};
     return r_;
   }
 

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "bench/checks/checks.hpp"
+#include "bench/checks/metrics.hpp"
 
 namespace hil::bench {
 namespace {
@@ -76,10 +77,17 @@ class MissionCheck final : public Check {
     std::snprintf(b, sizeof b, "%d/%d collected, %d cleared; s_p %.2f m, t %.1f s, T_limit %.1f s, v_mean %.3f m/s, SpeedRate %.3f",
                   captured_, balls_, cleared_, route_, t, t_limit, mean_speed, speed_rate);
     r_.summary = b;
-    r_.metrics = {{"balls", balls_},       {"collected", captured_},  {"cleared", cleared_},
-                  {"route_m", route_},      {"t_s", t},                {"t_limit_s", t_limit},
-                  {"success", balls_ == 0 || t < t_limit}, {"mean_speed", mean_speed}, {"speed_rate", speed_rate},
-                  {"driven_m", driven_},   {"last_cleared_s", last_cleared_.toSeconds()}};
+    r_.metrics = {{"balls", balls_},
+                  {"collected", captured_},
+                  {std::string(metric::kBallsCleared.name), cleared_},
+                  {"route_m", route_},
+                  {std::string(metric::kMissionTime.name), t},
+                  {"t_limit_s", t_limit},
+                  {"success", balls_ == 0 || t < t_limit},
+                  {"mean_speed", mean_speed},
+                  {std::string(metric::kSpeedRate.name), speed_rate},
+                  {"driven_m", driven_},
+                  {"last_cleared_s", last_cleared_.toSeconds()}};
     return r_;
   }
 

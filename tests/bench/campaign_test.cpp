@@ -40,7 +40,7 @@ std::vector<std::string> table(const std::filesystem::path& db) {
   for (const RunRecord& r : CampaignDb(db).all()) {
     std::string checks;
     for (const auto& c : r.summary.failed_checks) checks += c + ",";
-    t.push_back(r.id + " " + r.outcome + " " + r.summary.verdict + " " + checks);
+    t.push_back(r.id + " " + r.outcome + " " + std::string(toString(r.summary.verdict)) + " " + checks);
   }
   return t;
 }
@@ -67,7 +67,7 @@ TEST(CampaignRun, RecordsEveryRunWithItsOutcomeAgainstTheGoldenRun) {
   {
     CampaignDb worse(e / "campaign.db");
     RunRecord r = worse.all().front();
-    r.summary.verdict = "hang";
+    r.summary.verdict = Verdict::Hang;
     worse.insert(r);
     worse.classifyAll(0.10);
   }
@@ -95,7 +95,7 @@ TEST(CampaignRun, ResumesAfterBeingKilledAndRecordsEveryRunExactlyOnce) {
   ASSERT_EQ(hilbench({"campaign", kCampaign, "--out", d.string(), "--jobs", "2", "--quiet"}), 0);
   const auto runs = CampaignDb(db).all();
   ASSERT_EQ(runs.size(), 8u);
-  for (const RunRecord& r : runs) EXPECT_FALSE(r.summary.verdict.empty()) << r.id;
+  for (const RunRecord& r : runs) EXPECT_NE(r.summary.verdict, Verdict::Error) << r.id << ": " << r.reason;  // resumed, not broken
   const auto whole = fresh("resume_ref");
   ASSERT_EQ(hilbench({"campaign", kCampaign, "--out", whole.string(), "--quiet"}), 0);
   EXPECT_EQ(table(db), table(whole / "campaign.db"));
@@ -114,7 +114,7 @@ TEST(CampaignRun, ShardsMergedEqualTheUnshardedCampaign) {
 }
 
 TEST(Outcomes, FollowTheChecksAndTheGoldenRun) {
-  RunSummary golden{"pass", {}, {{"mission.t_s", 100.0}, {"mission.cleared", 16}, {"estimator.mean_m", 0.15}}};
+  RunSummary golden{Verdict::Pass, {}, {{"mission.t_s", 100.0}, {"mission.cleared", 16}, {"estimator.mean_m", 0.15}}};
   RunSummary same = golden;
   same.metrics["mission.t_s"] = 105.0;
   EXPECT_EQ(classify(same, &golden, 0.10), Outcome::Masked);
@@ -125,10 +125,17 @@ TEST(Outcomes, FollowTheChecksAndTheGoldenRun) {
   RunSummary fewer = golden;
   fewer.metrics["mission.cleared"] = 15;
   EXPECT_EQ(classify(fewer, &golden, 0.10), Outcome::Degraded);
-  EXPECT_EQ(classify({"fail", {"serve"}, {}}, &golden, 0.10), Outcome::Failed);
-  EXPECT_EQ(classify({"fail", {"serve", "safety"}, {}}, &golden, 0.10), Outcome::Unsafe);
-  EXPECT_EQ(classify({"hang", {"cycles"}, {}}, &golden, 0.10), Outcome::Hang);
-  EXPECT_EQ(classify({"crash", {}, {}}, &golden, 0.10), Outcome::Crash);
+  EXPECT_EQ(classify({Verdict::Fail, {"serve"}, {}}, &golden, 0.10), Outcome::Failed);
+  EXPECT_EQ(classify({Verdict::Fail, {"serve", "safety"}, {}}, &golden, 0.10), Outcome::Unsafe);
+  EXPECT_EQ(classify({Verdict::Hang, {"cycles"}, {}}, &golden, 0.10), Outcome::Hang);
+  EXPECT_EQ(classify({Verdict::Crash, {}, {}}, &golden, 0.10), Outcome::Crash);
+}
+
+TEST(Outcomes, ARunMissingAComparedMetricTheGoldenRunHasIsAnErrorNotMasked) {
+  const RunSummary golden{Verdict::Pass, {}, {{"mission.t_s", 100.0}, {"estimator.mean_m", 0.15}}};
+  const RunSummary renamed{Verdict::Pass, {}, {{"mission.time_s", 100.0}, {"estimator.mean_m", 0.15}}};
+  EXPECT_EQ(classify(renamed, &golden, 0.10), Outcome::Error);
+  EXPECT_EQ(incomparable(renamed, golden).value_or(""), "mission.t_s is missing from the run");
 }
 
 }  // namespace

@@ -36,6 +36,33 @@ struct InProcess {
   fwlink::LinkedFirmware fw{*fw_end};
 };
 
+// Records what every stop showed it.
+struct Recorder final : StopTap {
+  std::vector<SimTime> stops;
+  std::size_t encoder_frames = 0, wheel_commands = 0;
+  void observe(const Observation& o) override {
+    stops.push_back(o.t);
+    for (const fwif::CanFrame& f : o.to_firmware) encoder_frames += f.id == 0x100;
+    for (const DecodedFrame& d : o.from_firmware) wheel_commands += d.group == fwif::Group::WheelCmd;
+  }
+};
+
+// Ends the run at the first stop at or after `at`.
+struct EndAt final : StopTap {
+  SimTime at;
+  bool ended = false;
+  explicit EndAt(SimTime t) : at(t) {}
+  void observe(const Observation& o) override { ended = o.t >= at; }
+  bool endsRun() const override { return ended; }
+};
+
+// Drops every ENCODERS frame on the way to the firmware.
+struct NoEncoders final : faults::FrameInterceptor {
+  void frames(SimTime, std::vector<fwif::CanFrame>& f) override {
+    f.erase(std::remove_if(f.begin(), f.end(), [](const fwif::CanFrame& c) { return c.id == 0x100; }), f.end());
+  }
+};
+
 std::string socketPath(const char* name) { return "/tmp/hil_" + std::to_string(::getpid()) + "_" + name + ".sock"; }
 
 TEST(ClosedLoop, ReferenceFirmwareCollectsAndServesThreeBallsInProcess) {
@@ -49,6 +76,38 @@ TEST(ClosedLoop, ReferenceFirmwareCollectsAndServesThreeBallsInProcess) {
   EXPECT_EQ(loop.firmware().unknown_frames, 0u);
   EXPECT_EQ(ip.fw.firmware().counters().bad_frames, 0u);
   ASSERT_TRUE(loop.firmware().pose.has_value());
+}
+
+TEST(ClosedLoop, EveryTapSeesEveryStopInOrderAndAnEndConditionEndsTheRunThere) {
+  const fwif::Catalogue cat = fwif::Catalogue::robot();
+  InProcess ip;
+  ClosedLoop loop(threeBalls(), cat, *ip.bench_end, &ip.fw);
+  Recorder first, second;
+  EndAt end(SimTime::ms(1500));
+  loop.addTap(first);
+  loop.addTap(end);
+  loop.addTap(second);
+  ASSERT_EQ(loop.runUntil(SimTime::s(5)), LoopEnd::Ended);
+  EXPECT_EQ(first.stops.size(), loop.stops());
+  EXPECT_EQ(first.stops, second.stops);  // the tap after the end condition saw the last stop too
+  EXPECT_TRUE(std::is_sorted(first.stops.begin(), first.stops.end()));
+  EXPECT_GE(first.stops.back(), SimTime::ms(1500));
+  EXPECT_LT(first.stops.back(), SimTime::ms(1510));
+  EXPECT_EQ(first.wheel_commands, loop.firmware().wheel_commands);
+  EXPECT_GT(first.encoder_frames, 250u);  // 200 Hz for 1.5 s
+}
+
+TEST(ClosedLoop, AnInterceptorAtTheFrameBoundaryChangesWhatTheFirmwareIsSentAndTheTapsSee) {
+  const fwif::Catalogue cat = fwif::Catalogue::robot();
+  InProcess ip;
+  ClosedLoop loop(threeBalls(), cat, *ip.bench_end, &ip.fw);
+  NoEncoders no_encoders;
+  loop.boundaries().frame_to_firmware.push_back(&no_encoders);
+  Recorder seen;
+  loop.addTap(seen);
+  ASSERT_EQ(loop.runUntil(SimTime::s(2)), LoopEnd::Reached);
+  EXPECT_EQ(seen.encoder_frames, 0u);
+  EXPECT_GT(seen.stops.size(), 100u);
 }
 
 TEST(ClosedLoop, ReferenceFirmwaresPoseEstimateFollowsTheTruth) {

@@ -1,0 +1,144 @@
+#include "bench/run_report.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <limits>
+#include <set>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+namespace hil::bench {
+namespace {
+
+using Json = nlohmann::json;
+using OrderedJson = nlohmann::ordered_json;
+
+OrderedJson checkJson(const CheckResult& c) {
+  OrderedJson e = OrderedJson::array();
+  for (const Evidence& ev : c.evidence) e.push_back({{"t_s", ev.t.toSeconds()}, {"what", ev.what}, {"frame", ev.frame}});
+  OrderedJson m = OrderedJson::object();
+  for (const auto& [k, v] : c.metrics) m[k] = v;
+  return {{"name", c.name}, {"passed", c.passed}, {"budget", c.budget}, {"summary", c.summary}, {"evidence", e}, {"metrics", m}};
+}
+
+OrderedJson faultsJson(const std::vector<faults::AppliedWindow>& windows) {
+  OrderedJson out = OrderedJson::array();
+  for (const faults::AppliedWindow& w : windows)
+    out.push_back({{"fault", w.fault}, {"opened_s", w.opened.toSeconds()},
+                   {"closed_s", w.closed == SimTime::max() ? OrderedJson(nullptr) : OrderedJson(w.closed.toSeconds())}});
+  return out;
+}
+
+// Typed access to one JSON object of a report; every miss names the file and the field.
+struct Fields {
+  const Json& j;
+  const std::string& file;
+  std::string at;  // "checks[2]." or ""
+
+  [[noreturn]] void fail(const std::string& key, const std::string& why) const {
+    throw ReportError(file + ": " + at + key + ": " + why);
+  }
+  const Json& get(const std::string& key, Json::value_t type, const char* expected) const {
+    const auto it = j.find(key);
+    if (it == j.end()) fail(key, "missing");
+    const bool number_ok = type == Json::value_t::number_float && it->is_number();
+    if (it->type() != type && !number_ok) fail(key, std::string("expected ") + expected);
+    return *it;
+  }
+  std::string string(const std::string& key) const { return get(key, Json::value_t::string, "a string").get<std::string>(); }
+  double number(const std::string& key) const { return get(key, Json::value_t::number_float, "a number").get<double>(); }
+  bool boolean(const std::string& key) const { return get(key, Json::value_t::boolean, "true or false").get<bool>(); }
+  const Json& object(const std::string& key) const { return get(key, Json::value_t::object, "an object"); }
+  const Json& array(const std::string& key) const { return get(key, Json::value_t::array, "a list"); }
+};
+
+// The checks' pass/fail and metrics (NaN was written as null); returns the names of those that ran.
+std::set<std::string> readChecks(const Fields& top, RunSummary& out) {
+  std::set<std::string> ran;
+  const Json& checks = top.array("checks");
+  for (std::size_t i = 0; i < checks.size(); ++i) {
+    if (!checks[i].is_object()) top.fail("checks[" + std::to_string(i) + "]", "expected an object");
+    const Fields c{checks[i], top.file, "checks[" + std::to_string(i) + "]."};
+    const std::string name = c.string("name");
+    ran.insert(name);
+    if (!c.boolean("passed")) out.failed_checks.push_back(name);
+    for (const auto& [k, v] : c.object("metrics").items()) {
+      if (!v.is_number() && !v.is_null()) c.fail("metrics." + k, "expected a number");
+      out.metrics[name + "." + k] = v.is_null() ? std::numeric_limits<double>::quiet_NaN() : v.get<double>();
+    }
+  }
+  return ran;
+}
+
+}  // namespace
+
+double realTimeFactor(const RunResult& r) { return r.wall_seconds > 0.0 ? r.reached.toSeconds() / r.wall_seconds : 0.0; }
+
+std::string hexHash(std::uint64_t v) {
+  char b[20];
+  std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(v));
+  return b;
+}
+
+std::string reportJson(const Scenario& s, const RunResult& r) {
+  OrderedJson j;
+  j["schema"] = std::string(kReportSchema);
+  j["verdict"] = std::string(toString(r.verdict));
+  j["reason"] = r.reason;
+  j["scenario"] = {{"name", s.name}, {"description", s.description}, {"files", s.files}, {"hash", hexHash(s.hash)}};
+  j["seed"] = s.seed;
+  j["firmware"] = {{"identity", r.firmware}, {"hash", hexHash(r.firmware_hash)}};
+  j["sim_time_s"] = r.reached.toSeconds();
+  j["wall_time_s"] = r.wall_seconds;
+  j["real_time_factor"] = realTimeFactor(r);
+  j["lockstep_stops"] = r.stops;
+  OrderedJson checks = OrderedJson::array(), metrics = OrderedJson::object();
+  for (const CheckResult& c : r.checks) {
+    checks.push_back(checkJson(c));
+    for (const auto& [k, v] : c.metrics) metrics[c.name + "." + k] = v;
+  }
+  j["checks"] = checks;
+  j["faults"] = faultsJson(r.fault_windows);
+  j["metrics"] = metrics;
+  return j.dump(2, ' ', false, OrderedJson::error_handler_t::replace) + "\n";
+}
+
+ReportedRun parseReport(std::string_view text, const std::string& name) {
+  Json j;
+  try {
+    j = Json::parse(text);
+  } catch (const Json::parse_error& e) {
+    throw ReportError(name + ": not JSON (" + e.what() + ")");
+  }
+  if (!j.is_object()) throw ReportError(name + ": expected a JSON object");
+  const Fields top{j, name, ""};
+  if (top.string("schema") != kReportSchema) top.fail("schema", "expected " + std::string(kReportSchema));
+  ReportedRun out;
+  const std::string verdict = top.string("verdict");
+  const std::optional<Verdict> v = verdictNamed(verdict);
+  if (!v) top.fail("verdict", "unknown verdict '" + verdict + "'");
+  out.summary.verdict = *v;
+  out.reason = top.string("reason");
+  const Fields fw{top.object("firmware"), name, "firmware."};
+  out.firmware = fw.string("identity");
+  out.firmware_hash = fw.string("hash");
+  out.sim_s = top.number("sim_time_s");
+  const std::set<std::string> ran = readChecks(top, out.summary);
+  for (const ComparedMetric& c : comparedMetrics())
+    if (ran.count(std::string(c.key.check)) && !out.summary.metrics.count(c.key.path()))
+      throw ReportError(name + ": check '" + std::string(c.key.check) + "' ran without its metric '" + std::string(c.key.name) +
+                        "', which campaigns compare with the golden run");
+  return out;
+}
+
+ReportedRun readReport(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ReportError(path.string() + ": cannot read");
+  std::stringstream text;
+  text << in.rdbuf();
+  return parseReport(text.str(), path.string());
+}
+
+}  // namespace hil::bench
