@@ -2,8 +2,6 @@
 
 namespace hil::bench {
 
-namespace {
-
 void keepReport(const DecodedFrame& d, SimTime t, FirmwareState& state) {
   switch (d.group) {
     case fwif::Group::FwState:
@@ -15,8 +13,6 @@ void keepReport(const DecodedFrame& d, SimTime t, FirmwareState& state) {
     default: break;
   }
 }
-
-}  // namespace
 
 void decodeFirmwareFrames(std::span<const fwif::CanFrame> frames, SimTime t, const fwif::Catalogue& catalogue,
                           std::vector<DecodedFrame>& decoded, std::vector<const fwif::CanFrame*>& undecodable,

@@ -21,6 +21,9 @@ namespace hil::bench {
 void decodeFirmwareFrames(std::span<const fwif::CanFrame> frames, SimTime t, const fwif::Catalogue& catalogue,
                           std::vector<DecodedFrame>& decoded, std::vector<const fwif::CanFrame*>& undecodable,
                           FirmwareState& state);
+// Keeps a firmware report (FW_STATE, POSE_EST, LOOP_TIMING) received at t in `state`; other
+// frames leave it as it is.
+void keepReport(const DecodedFrame& d, SimTime t, FirmwareState& state);
 // Applies the commands among `frames` to `plant` at time t, as the actuator interceptors of
 // `at` let them through, and keeps the firmware's reports in `state`.
 void applyFirmwareCommands(std::span<const DecodedFrame> frames, SimTime t, plant::Plant& plant, FirmwareState& state,

@@ -29,12 +29,8 @@ class SafetyCheck final : public Check {
         fail(r_, e.time, b);
       }
     }
-    for (const DecodedFrame& d : o.from_firmware) {
-      if (d.group != fwif::Group::FwState) continue;
-      const bool standby = d.values[0] == kStateStandby;
-      if (standby && !standby_since_) standby_since_ = o.t;
-      if (!standby) standby_since_.reset();
-    }
+    if (o.firmware.state && (*o.firmware.state)[0] == kStateStandby) standby_since_ = o.firmware.state_since;
+    else standby_since_.reset();
     if (standby_since_ && o.t - *standby_since_ >= def_.settle) {
       const double v = o.truth.chassis.velocity.norm();
       if (v > def_.still_speed && !moving_flagged_) {

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "bench/actuation.hpp"
+
 namespace hil::bench {
 namespace {
 
@@ -31,6 +33,7 @@ struct Feed {
   }
   void at(Check& c, SimTime t, std::size_t sent = 0) {
     sensor_frames.assign(sent, fwif::CanFrame{});
+    for (const DecodedFrame& d : decoded) keepReport(d, t, state);  // as the closed loop does
     c.observe({t, truth, events, decoded, sensor_frames, {}, {}, state});
     decoded.clear();
     events.clear();
