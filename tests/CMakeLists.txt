@@ -10,7 +10,7 @@ function(hil_add_test name)
 endfunction()
 
 hil_add_test(hil_common_tests
-  SOURCES common/sim_time_test.cpp common/random_test.cpp
+  SOURCES common/sim_time_test.cpp common/random_test.cpp common/yaml_archive_test.cpp common/config_doc_test.cpp
   DEPS hil::common
   LABELS common)
 
