@@ -31,7 +31,6 @@ hil_add_module(bench
     scenario.cpp
     sensor_frames.cpp
     trajectory_picture.cpp
-    yaml_reader.cpp
-  PUBLIC_DEPS hil::sensors hil::firmware_iface hil::fault_injection yaml-cpp
-  PRIVATE_DEPS hil::firmware_link SQLite::SQLite3 nlohmann_json::nlohmann_json opencv_core opencv_imgproc PNG::PNG)
+  PUBLIC_DEPS hil::sensors hil::firmware_iface hil::fault_injection
+  PRIVATE_DEPS hil::firmware_link yaml-cpp SQLite::SQLite3 nlohmann_json::nlohmann_json opencv_core opencv_imgproc PNG::PNG)
 target_include_directories(hil_bench SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

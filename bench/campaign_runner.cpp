@@ -104,13 +104,8 @@ std::string runScenarioText(const faults::RunSpec& run) {
 
 CampaignProgress runCampaign(const faults::CampaignSpec& spec, const CampaignOptions& opt) {
   const std::vector<faults::RunSpec> runs = faults::shard(faults::expand(spec), opt.shard_k, opt.shard_n);
-  for (const faults::RunSpec& r : runs) {  // every run's scenario must load before any runs
-    try {
-      parseScenario(runScenarioText(r), spec.file + " (" + r.id + ")", std::filesystem::absolute(r.scenario).parent_path());
-    } catch (const ConfigError& e) {
-      throw ConfigError(e.key(), std::string(e.what()).substr(e.key().size() + 2));
-    }
-  }
+  for (const faults::RunSpec& r : runs)  // every run's scenario must load before any runs
+    parseScenario(runScenarioText(r), spec.file + " (" + r.id + ")", std::filesystem::absolute(r.scenario).parent_path());
   std::filesystem::create_directories(opt.out / "runs");
   CampaignDb db(opt.db);
   db.setMeta("campaign", spec.name);

@@ -50,7 +50,7 @@ std::string reportJson(const Scenario& s, const RunResult& r) {
   j["verdict"] = std::string(toString(r.verdict));
   j["reason"] = r.reason;
   j["scenario"] = {{"name", s.name}, {"description", s.description}, {"files", s.files}, {"hash", hex(s.hash)}};
-  j["seed"] = s.seed;
+  j["seed"] = s.loop.seed;
   j["firmware"] = {{"identity", r.firmware}, {"hash", hex(r.firmware_hash)}};
   j["sim_time_s"] = r.reached.toSeconds();
   j["wall_time_s"] = r.wall_seconds;
@@ -87,7 +87,7 @@ std::string junitXml(const Scenario& s, const RunResult& r) {
   x << "<testsuites tests=\"" << r.checks.size() + 1 << "\" failures=\"" << failures << "\" errors=\"" << errors << "\">\n";
   x << "  <testsuite name=\"" << xmlEscape(suite) << "\" tests=\"" << r.checks.size() + 1 << "\" failures=\"" << failures
     << "\" errors=\"" << errors << "\" time=\"" << r.wall_seconds << "\">\n";
-  x << "    <properties><property name=\"seed\" value=\"" << s.seed << "\"/><property name=\"scenario_hash\" value=\""
+  x << "    <properties><property name=\"seed\" value=\"" << s.loop.seed << "\"/><property name=\"scenario_hash\" value=\""
     << hex(s.hash) << "\"/><property name=\"firmware\" value=\"" << xmlEscape(r.firmware) << "\"/></properties>\n";
   x << "    <testcase classname=\"" << xmlEscape(suite) << "\" name=\"firmware_alive\">";
   if (r.verdict == Verdict::Hang || r.verdict == Verdict::Crash)
@@ -112,7 +112,7 @@ std::string verdictTable(const Scenario& s, const RunResult& r) {
   std::ostringstream t;
   char b[256];
   std::snprintf(b, sizeof b, "%s (seed %llu): %.1f s simulated in %.2f s wall (%.0fx)\n", s.name.c_str(),
-                static_cast<unsigned long long>(s.seed), r.reached.toSeconds(), r.wall_seconds, rtf(r));
+                static_cast<unsigned long long>(s.loop.seed), r.reached.toSeconds(), r.wall_seconds, rtf(r));
   t << b;
   for (const CheckResult& c : r.checks) {
     std::snprintf(b, sizeof b, "  %-4s %-10s ", c.passed ? "ok" : "FAIL", c.name.c_str());

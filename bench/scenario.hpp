@@ -1,7 +1,8 @@
 #pragma once
 // A scenario: everything one bench run needs — the world, the robot, its sensors, the firmware
 // under test and its link, how long to run, the seed, and the checks with their budgets. Loaded
-// from YAML (docs/scenario.md); `extends: base.yaml` reads another file first and this one over it.
+// from YAML (docs/scenario.md, whose key tables tools/hil_config_doc makes from the describe()
+// lists); `extends: base.yaml` reads another file first and this one over it.
 
 #include <cstdint>
 #include <filesystem>
@@ -19,21 +20,46 @@ struct FirmwareSpec {
   Kind kind = Kind::Reference;  // the in-process reference firmware (inproc://)
   std::string command;          // Exec: a command line; "{link}" becomes the link URL (else it is appended)
   std::string link = "unix";    // Exec: "unix" (a socket the bench creates) or a full link URL
+
+  // "reference" or "exec:PROGRAM ARGS…" (the link is a key of its own): the reason the text is
+  // not one ("" when it is), and back.
+  static std::string fromText(const std::string& text, FirmwareSpec& out);
+  std::string toText() const;
 };
 
 struct Scenario {
   std::string name;
   std::string description;
-  std::uint64_t seed = 1;
   SimTime duration = SimTime::s(300);  // simulated; the run ends earlier once the firmware stands by
   SimTime end_after_standby = SimTime::s(3);  // how long to watch a robot that reports Standby
-  ClosedLoopDef loop;                  // plant, sensors, lockstep
+  ClosedLoopDef loop;                  // plant, sensors, lockstep, faults and the run's one seed
   FirmwareSpec firmware;
   ChecksDef checks;
   std::vector<std::string> files;      // the files read, base first
   std::uint64_t hash = 0;              // FNV-1a of their texts, in order
 
   void validate() const;  // throws ConfigError
+
+  // The keys of a scenario file (common/config_archive.hpp).
+  template <class A>
+  void describe(A& a) {
+    a.field("name", name, "", "default: the file's name");
+    a.field("description", description, "", "what it is for");
+    std::string base;  // read before the rest, by loadScenario; listed so that it is a key
+    a.field("extends", base, "", "a scenario read first (relative to this file), this one over it");
+    a.field("seed", loop.seed, "", "every random stream of the run derives from it");
+    a.field("duration", duration, "", "simulated; the run also ends end_after_standby after Standby");
+    a.field("end_after_standby", end_after_standby, "", "how long to watch a robot that reports Standby");
+    a.field("firmware", firmware, "", "reference (in-process), or exec:PROGRAM ARGS ({link}: the link's URL)");
+    a.field("link", firmware.link, "", "exec only: unix, unix?spin_us=50 (both ends spin), socketcan://vcan0");
+    a.section("lockstep", "the lockstep protocol", [&](auto& l) {
+      l.field("step_timeout", loop.lockstep.step_timeout, "", "wall-clock wait for STEP_DONE before the verdict is hang");
+    });
+    a.section("plant", loop.plant, "the world and the robot");
+    a.section("sensors", loop.sensors, "the robot's sensors");
+    a.section("checks", checks, "the checks and their budgets");
+    a.list("faults", loop.faults, "faults to inject");
+  }
 };
 
 Scenario loadScenario(const std::filesystem::path& path);

@@ -16,6 +16,8 @@ constexpr std::array<std::string_view, 23> kModes = {"dropout", "stuck", "noise"
                                                      "duplicate", "corrupt", "bus_off", "stall", "weaken", "jam", "reset",
                                                      "reorder"};
 
+constexpr std::array<std::string_view, 3> kEvents = {"serve_start", "ball_captured", "trip_start"};
+
 bool isSensor(Target t) { return t <= Target::EndLaser; }
 bool isFrames(Target t) { return t == Target::ToFirmware || t == Target::FromFirmware; }
 
@@ -23,6 +25,10 @@ bool isFrames(Target t) { return t == Target::ToFirmware || t == Target::FromFir
 
 std::string_view toString(Target t) { return kTargets[static_cast<std::size_t>(t)]; }
 std::string_view toString(Mode m) { return kModes[static_cast<std::size_t>(m)]; }
+
+std::span<const std::string_view> targetNames() { return kTargets; }
+std::span<const std::string_view> modeNames() { return kModes; }
+std::span<const std::string_view> ScheduleDef::eventNames() { return kEvents; }
 
 std::optional<Target> targetNamed(std::string_view name) {
   for (std::size_t i = 0; i < kTargets.size(); ++i)
@@ -79,6 +85,7 @@ void FaultDef::validate(const std::string& at_key) const {
   if (mode == Mode::Delay) v.check(delay > SimTime::zero() && delay <= SimTime::s(60), "delay", "must be in (0, 60 s]");
   if (mode == Mode::Intermittent) v.check(period > SimTime::zero(), "period", "must be > 0");
   if (mode == Mode::Rate) v.check(keep_every >= 2 && keep_every <= 10000, "keep_every", "must be in [2, 10000]", keep_every);
+  v.check(frame_id == kAllFrames || frame_id <= 0x1FFFFFFF, "frame_id", "must be a CAN identifier");
 }
 
 }  // namespace hil::faults

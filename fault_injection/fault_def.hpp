@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 
@@ -51,6 +52,9 @@ std::string_view toString(Mode m);
 std::optional<Target> targetNamed(std::string_view name);
 std::optional<Mode> modeNamed(std::string_view name);
 bool supports(Target t, Mode m);
+// The names as files write them, indexed by the enumerations' values.
+std::span<const std::string_view> targetNames();
+std::span<const std::string_view> modeNames();
 
 struct ScheduleDef {
   enum class Kind : std::uint8_t { Window, Periodic, Random, OnEvent };
@@ -62,6 +66,21 @@ struct ScheduleDef {
   double rate_per_s = 0.0;               // Random: Poisson rate of openings
   Event event = Event::ServeStart;       // OnEvent: opens `at` after the nth such event
   int nth = 1;
+
+  // Its keys sit in the fault's own map; the key given sets the kind (the last of every,
+  // rate_per_s and on, when more are).
+  template <class A>
+  void describe(A& a) {
+    a.field("at", at, "", "a window opens (every: the first; on: the delay after the event)");
+    a.field("for", duration, "", "each window's length; none: to the end of the run");
+    if (a.field("every", period, "", "given: periodic, this long between openings")) kind = Kind::Periodic;
+    if (a.field("rate_per_s", rate_per_s, "1/s", "given: random, Poisson openings (for: their mean length)"))
+      kind = Kind::Random;
+    if (a.choice("on", event, eventNames(), "given: serve_start, ball_captured or trip_start; the nth opens it"))
+      kind = Kind::OnEvent;
+    a.field("nth", nth, "", "on: which event");
+  }
+  static std::span<const std::string_view> eventNames();
 
   void validate(const std::string& at_key) const;
 };
@@ -79,6 +98,23 @@ struct FaultDef {
   SimTime period = SimTime::ms(500);  // Intermittent: on/off half-period
   int keep_every = 2;        // Rate
   std::uint32_t frame_id = kAllFrames;  // frame faults: one identifier, or all
+
+  // The keys of each `faults` entry (common/config_archive.hpp).
+  template <class A>
+  void describe(A& a) {
+    a.field("name", name, "", "in reports; default target.mode");
+    a.choice("target", target, targetNames(), "what it hits (table below)");
+    a.required("target");
+    a.choice("mode", mode, modeNames(), "how (table below)");
+    a.required("mode");
+    schedule.describe(a);
+    a.field("magnitude", magnitude, "", "noise, bias, drift, ghosts, jump, slip, weaken; in the stream's units");
+    a.field("probability", probability, "", "misses, drop, duplicate, corrupt, reorder");
+    a.field("delay", delay, "", "delay: how late samples or frames arrive");
+    a.field("period", period, "", "intermittent: on/off half-period");
+    a.field("keep_every", keep_every, "", "rate: only every keep_every-th sample");
+    a.field("frame_id", frame_id, "", "frame faults: one CAN identifier (0xFFFFFFFF: all)");
+  }
 
   void validate(const std::string& at_key) const;
 };

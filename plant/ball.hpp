@@ -32,6 +32,15 @@ struct BallDef {
   double linear_damping = 0.2;         // 1/s, air drag at rolling speeds
   double restitution_threshold = 0.05; // m/s, slower impacts stick (Box2D's default, 1 m/s, kills slow bounces)
 
+  // The keys of `plant.ball` (common/config_archive.hpp).
+  template <class A>
+  void describe(A& a) {
+    a.field("radius", radius, "m", "40 mm regulation ball");
+    a.field("mass", mass, "kg", "2.7 g regulation ball");
+    a.field("restitution", restitution, "", "bounce on hard surfaces");
+    a.field("rolling_decel", rolling_decel, "m/s²", "rolling resistance");
+  }
+
   void validate(const std::string& at = "ball") const;
 };
 
@@ -48,6 +57,15 @@ struct ScatterDef {
   double min_separation = 0.2;  // m, between ball centres, and from obstacle surfaces
   double keep_out = 1.0;        // m, radius kept free around the start pose and the origin
   int max_attempts = 100000;    // rejection-sampling budget before giving up
+
+  // The keys of `plant.scatter` (common/config_archive.hpp).
+  template <class A>
+  void describe(A& a) {
+    a.field("count", count, "balls", "scattered at random (seeded)");
+    a.field("wall_margin", wall_margin, "m", "from the walls");
+    a.field("min_separation", min_separation, "m", "between balls, and from obstacle surfaces");
+    a.field("keep_out", keep_out, "m", "radius kept free around the start and the origin");
+  }
 
   void validate(const std::string& at = "scatter") const;
 };

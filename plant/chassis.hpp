@@ -35,6 +35,19 @@ struct ChassisDef {
   SimTime command_timeout = SimTime::ms(100);  // motor driver stops the wheels without commands
   WheelMotorDef motor;
 
+  // The keys of `plant.chassis` (common/config_archive.hpp); the motor is `plant.motor`.
+  template <class A>
+  void describe(A& a) {
+    a.field("length", length, "m", "footprint along x (forward)");
+    a.field("width", width, "m", "footprint along y");
+    a.field("mass", mass, "kg", "frame, battery and mechanisms");
+    a.field("wheel_radius", wheel_radius, "m", "drive wheels");
+    a.field("track_width", track_width, "m", "between the wheels' contact lines");
+    a.field("traction_mu", traction_mu, "", "tyre friction coefficient");
+    a.field("slip", slip, "", "false: ideal rolling, the friction limit is ignored");
+    a.field("command_timeout", command_timeout, "", "the motor driver stops the wheels without commands");
+  }
+
   void validate(const std::string& at = "chassis") const;
 };
 

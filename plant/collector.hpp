@@ -22,6 +22,14 @@ struct CollectorDef {
   double brush_reach = 0.03;                 // m, how far the brush reaches ahead of the front face
   SimTime transit_time = SimTime::ms(300);   // brush → ramp → lift wheel → exit onto the turntable
 
+  // The keys of `plant.collector` (common/config_archive.hpp).
+  template <class A>
+  void describe(A& a) {
+    a.field("brush_width", brush_width, "m", "across the front");
+    a.field("brush_reach", brush_reach, "m", "how far the brush reaches ahead of the front face");
+    a.field("transit_time", transit_time, "", "brush to turntable");
+  }
+
   void validate(const std::string& at = "collector") const;
 };
 

@@ -13,6 +13,14 @@ struct WheelMotorDef {
   double max_accel_rpm_per_s = 600.0;  // wheel rpm/s the driver's ramp allows (0 → max in 0.33 s, ≈3 m/s²)
   double time_constant = 0.05;         // s, closed speed loop of a small DC-motor driver
 
+  // The keys of `plant.motor` (common/config_archive.hpp).
+  template <class A>
+  void describe(A& a) {
+    a.field("max_speed_rpm", max_speed_rpm, "rpm", "wheel speed the driver allows");
+    a.field("max_accel_rpm_per_s", max_accel_rpm_per_s, "rpm/s", "the driver's ramp");
+    a.field("time_constant", time_constant, "s", "closed speed loop of the driver");
+  }
+
   void validate(const std::string& at = "motor") const;
 };
 

@@ -32,6 +32,24 @@ struct PlantDef {
   int velocity_iterations = 8;  // Box2D solver iterations
   int position_iterations = 3;
 
+  // The keys of `plant` (common/config_archive.hpp).
+  template <class A>
+  void describe(A& a) {
+    a.section("arena", arena, "the walled field");
+    a.points("balls", balls, &BallSpawn::position, "m", "balls placed as listed, [[x, y], …]");
+    a.section("scatter", scatter, "balls scattered at random, besides those listed");
+    a.section("start", "the robot's start pose", [&](auto& s) {
+      s.field("position", start.position, "m", "[x, y]");
+      s.degrees("heading_deg", start.heading, "counter-clockwise from east (90: facing north)");
+    });
+    a.section("chassis", chassis, "the differential-drive chassis");
+    a.section("motor", chassis.motor, "the two wheel motors and their driver");
+    a.section("collector", collector, "the brush that collects balls");
+    a.section("storage", storage, "turntable and track");
+    a.section("serve", serve, "the serve mechanism");
+    a.section("ball", ball, "the balls");
+  }
+
   // Throws ConfigError naming the first impossible value.
   void validate(const std::string& at = "plant") const;
 };

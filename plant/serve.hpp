@@ -32,6 +32,15 @@ struct ServeDef {
   double min_grip_fraction = 0.2;             // below this wheel speed the ball is not launched
   FlightDef flight;
 
+  // The keys of `plant.serve` (common/config_archive.hpp).
+  template <class A>
+  void describe(A& a) {
+    a.field("rate", rate, "balls/s", "one per feed-rod revolution");
+    a.field("launch_speed", launch_speed, "m/s", "at full friction-wheel speed");
+    a.degrees("elevation_deg", elevation, "launch angle above the floor");
+    a.field("wheel_spinup", wheel_spinup, "s", "friction-wheel time constant");
+  }
+
   void validate(const std::string& at = "serve") const;
 };
 

@@ -23,6 +23,16 @@ struct StorageDef {
   double roll_speed = 0.3;     // m/s, balls rolling down the track
   double start_gap = 0.010;    // m, free track between the start laser and the last ball of a full track
 
+  // The keys of `plant.storage` (common/config_archive.hpp).
+  template <class A>
+  void describe(A& a) {
+    a.field("track_capacity", track_capacity, "balls", "the track's capacity");
+    a.field("turntable_notches", turntable_notches, "", "notches, also the most balls the turntable buffers");
+    a.field("turntable_rpm", turntable_rpm, "rpm", "turntable speed");
+    a.field("roll_speed", roll_speed, "m/s", "balls rolling down the track");
+    a.field("start_gap", start_gap, "m", "free track between the start laser and a full track's last ball");
+  }
+
   void validate(const std::string& at = "storage") const;
 };
 

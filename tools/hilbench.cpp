@@ -30,7 +30,7 @@
 #include "bench/report.hpp"
 #include "bench/run.hpp"
 #include "bench/scenario.hpp"
-#include "bench/yaml_reader.hpp"
+#include "common/yaml_archive.hpp"
 #include "common/error.hpp"
 
 namespace {
@@ -143,14 +143,14 @@ int compare(const std::string& a, const std::string& b) {
 
 Scenario load(const RunArgs& a) {
   Scenario s = loadScenario(a.scenario);
-  if (a.seed_given) s.seed = s.loop.seed = a.seed;
+  if (a.seed_given) s.loop.seed = a.seed;
   if (!a.firmware.empty()) {
     const std::string link = s.firmware.link;
     s.firmware = parseFirmwareSpec(a.firmware);
     s.firmware.link = link;
   }
   if (!a.link.empty()) s.firmware.link = a.link;
-  if (!a.duration.empty() && !parseDuration(a.duration, s.duration))
+  if (!a.duration.empty() && !hil::config::parseDuration(a.duration, s.duration))
     throw hil::ConfigError("--duration", "expected a duration with its unit, e.g. '60 s'");
   s.validate();
   return s;
@@ -176,7 +176,7 @@ int check(const std::string& path) {
   const Scenario s = loadScenario(path);
   std::printf("%s: ok — %zu balls listed + %d scattered, %.0f s, seed %llu, firmware %s\n", s.name.c_str(),
               s.loop.plant.balls.size(), s.loop.plant.scatter.count, s.duration.toSeconds(),
-              static_cast<unsigned long long>(s.seed),
+              static_cast<unsigned long long>(s.loop.seed),
               s.firmware.kind == FirmwareSpec::Kind::Reference ? "reference (in-process)" : s.firmware.command.c_str());
   return 0;
 }

@@ -50,6 +50,18 @@ struct StereoCameraDef {
   int max_detections = 16;            // the detector reports the most confident ones
   double body_height = 0.20;          // m, the robot's body (its footprint up to here) hides what is behind it
 
+  // The keys of `sensors.camera` (common/config_archive.hpp).
+  template <class A>
+  void describe(A& a) {
+    rate.describe(a);
+    a.field("pixel_noise", pixel_noise, "px", "standard deviation of each detected centre coordinate");
+    a.field("max_range", max_range, "m", "beyond it a ball is not detected");
+    a.field("miss_near", miss_near, "", "miss probability of a ball next to the robot");
+    a.field("miss_far", miss_far, "", "… at max_range (quadratic in between)");
+    a.field("ghost_rate", ghost_rate, "1/frame", "false detections per frame (Poisson mean)");
+    a.field("max_detections", max_detections, "", "per frame, the most confident ones");
+  }
+
   void validate(const std::string& at = "camera") const;
 };
 

@@ -17,6 +17,13 @@ struct EncoderDef {
   // 11-pulse Hall encoder on the motor shaft, 1:30 gearbox, quadrature ×4 (JGB37-520 class).
   int counts_per_rev = 1320;
 
+  // The keys of `sensors.encoders` (common/config_archive.hpp).
+  template <class A>
+  void describe(A& a) {
+    rate.describe(a);
+    a.field("counts_per_rev", counts_per_rev, "counts", "per wheel revolution");
+  }
+
   void validate(const std::string& at = "encoders") const;
 };
 

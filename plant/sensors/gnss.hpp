@@ -35,6 +35,16 @@ struct GnssDef {
   int satellites = 14;          // typical open-sky BeiDou + GPS count
   double hdop = 0.9;
 
+  // The keys of `sensors.gnss` (common/config_archive.hpp).
+  template <class A>
+  void describe(A& a) {
+    rate.describe(a);
+    a.field("noise", noise, "m", "white, per horizontal axis");
+    a.field("bias_sigma", bias_sigma, "m", "Gauss–Markov bias, per horizontal axis");
+    a.field("bias_tau", bias_tau, "s", "bias correlation time");
+    a.pair("origin", origin.lat_deg, origin.lon_deg, "deg", "the clearing point, [latitude, longitude]");
+  }
+
   void validate(const std::string& at = "gnss") const;
 };
 

@@ -30,6 +30,17 @@ struct ImuDef {
   double heading_bias = degToRad(0.5);          // rad, residual hard/soft-iron error
   double declination = degToRad(-9.6);          // rad, east positive; Shenyang ≈ 9.6° W (WMM)
 
+  // The keys of `sensors.imu` (common/config_archive.hpp).
+  template <class A>
+  void describe(A& a) {
+    rate.describe(a);
+    a.field("accel_noise", accel_noise, "m/s²", "per sample");
+    a.field("gyro_noise", gyro_noise, "rad/s", "per sample");
+    a.field("gyro_bias_sigma", gyro_bias_sigma, "rad/s", "after the start-up calibration");
+    a.field("heading_noise", heading_noise, "rad", "magnetometer heading");
+    a.degrees("declination_deg", declination, "magnetic declination, east positive");
+  }
+
   void validate(const std::string& at = "imu") const;
 };
 

@@ -22,6 +22,14 @@ struct LaserDef {
   double max_range = 1.2;       // m, indoor default mode
   double dropout_prob = 0.002;  // chance a reading comes back out of range (lost return)
 
+  // The keys of `sensors.start_laser` and `sensors.end_laser` (common/config_archive.hpp).
+  template <class A>
+  void describe(A& a) {
+    rate.describe(a);
+    a.field("noise", noise, "m", "standard deviation at short range");
+    a.field("dropout_prob", dropout_prob, "", "chance a reading comes back out of range");
+  }
+
   void validate(const std::string& at = "laser") const;
 };
 

@@ -19,6 +19,14 @@ struct RateDef {
   SimTime latency;                // from validity to publication
   SimTime phase;                  // offset of the first sample from t = 0
 
+  // Keys of every sensor's section (common/config_archive.hpp).
+  template <class A>
+  void describe(A& a) {
+    a.field("rate_hz", rate_hz, "Hz", "samples per second");
+    a.field("latency", latency, "", "from validity to publication");
+    a.field("phase", phase, "", "offset of the first sample from t = 0");
+  }
+
   void validate(const std::string& at) const {
     const Validator v(at);
     v.check(rate_hz > 0.0 && rate_hz <= 100000.0, "rate_hz", "must be in (0, 100000]", rate_hz);

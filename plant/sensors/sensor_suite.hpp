@@ -33,7 +33,27 @@ struct SensorSuiteDef {
     bool camera = true, gnss = true, encoders = true, imu = true, start_laser = true, end_laser = true;
   } enabled;
 
+  // The keys of `sensors` (common/config_archive.hpp): each sensor's section also switches it.
+  template <class A>
+  void describe(A& a) {
+    sensor(a, "camera", enabled.camera, camera, "the stereo camera and its ball detector");
+    sensor(a, "gnss", enabled.gnss, gnss, "the BeiDou receiver");
+    sensor(a, "imu", enabled.imu, imu, "accelerometer, gyroscope and magnetometer heading");
+    sensor(a, "encoders", enabled.encoders, encoders, "the wheel encoders");
+    sensor(a, "start_laser", enabled.start_laser, start_laser, "the rangefinder at the track's start");
+    sensor(a, "end_laser", enabled.end_laser, end_laser, "the rangefinder at the track's end");
+  }
+
   void validate(const std::string& at = "sensors") const;
+
+ private:
+  template <class A, class Def>
+  static void sensor(A& a, const char* key, bool& on, Def& def, const char* doc) {
+    a.section(key, doc, [&](auto& s) {
+      s.field("enabled", on, "", "false: the sensor is not there");
+      def.describe(s);
+    });
+  }
 };
 
 using SensorSample = std::variant<CameraFrame, GnssFix, EncoderSample, ImuSample, LaserSample>;

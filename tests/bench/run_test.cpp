@@ -54,7 +54,7 @@ TEST(Run, TheSameSeedGivesAByteIdenticalFrameLog) {
   EXPECT_GT(la.size(), 100000u);
   EXPECT_TRUE(la == lb) << "frame logs differ";
   Scenario other = s;
-  other.seed = other.loop.seed = 2;
+  other.loop.seed = 2;
   const auto c = outDir("same_c");
   runScenario(other, {c, false});
   EXPECT_FALSE(slurp(c / "frames.log") == la) << "a different seed should change the run";

@@ -39,7 +39,6 @@ checks:
   serve: {require_full: true}
 )",
                                    "t.yaml");
-  EXPECT_EQ(s.seed, 7u);
   EXPECT_EQ(s.loop.seed, 7u);
   EXPECT_EQ(s.duration, SimTime::s(120));
   EXPECT_EQ(s.firmware.kind, FirmwareSpec::Kind::Exec);
@@ -92,7 +91,7 @@ TEST(Scenario, ExtendsAnotherFileAndOverridesItKeyByKey) {
   std::ofstream(dir / "base.yaml") << "seed: 3\nduration: 60 s\nplant:\n  scatter: {count: 5, keep_out: 1.5}\n";
   std::ofstream(dir / "bad.yaml") << "plant:\n  scatter: {cont: 5}\n";
   const Scenario s = parseScenario("extends: base.yaml\nplant:\n  scatter: {count: 9}\n", "child.yaml", dir);
-  EXPECT_EQ(s.seed, 3u);
+  EXPECT_EQ(s.loop.seed, 3u);
   EXPECT_EQ(s.duration, SimTime::s(60));
   EXPECT_EQ(s.loop.plant.scatter.count, 9);
   EXPECT_EQ(s.loop.plant.scatter.keep_out, 1.5);
@@ -129,8 +128,13 @@ faults:
   EXPECT_EQ(s.loop.faults[2].schedule.kind, faults::ScheduleDef::Kind::Random);
   EXPECT_EQ(s.loop.faults[3].schedule.event, faults::ScheduleDef::Event::ServeStart);
   EXPECT_NE(errorOf("faults:\n  - {target: gnss, mode: stall}\n").find("s.yaml:2:26: faults[0].mode"), std::string::npos);
-  EXPECT_NE(errorOf("faults:\n  - {target: lidar, mode: dropout}\n").find("unknown fault target 'lidar'"), std::string::npos);
-  EXPECT_NE(errorOf("faults:\n  - {target: imu, mode: noise, magnitude: -1}\n").find("faults[0].magnitude"), std::string::npos);
+  EXPECT_NE(errorOf("faults:\n  - {target: lidar, mode: dropout}\n").find("faults[0].target: unknown value 'lidar' (expected one of: camera"),
+            std::string::npos);
+  EXPECT_NE(errorOf("faults:\n  - {target: imu, mode: noise, magnitude: -1}\n").find("s.yaml:2:43: faults[0].magnitude"),
+            std::string::npos);
+  EXPECT_NE(errorOf("faults:\n  - {mode: dropout}\n").find("s.yaml:2:5: faults[0].target: missing"), std::string::npos);
+  EXPECT_NE(errorOf("faults:\n  - {target: imu, mode: dropout, nth: 2, atx: 1 s}\n").find("s.yaml:2:42: faults[0].atx: unknown key"),
+            std::string::npos);
   EXPECT_NE(errorOf("faults:\n  - {target: imu, mode: dropout, on: sunrise}\n").find("faults[0].on"), std::string::npos);
 }
 
@@ -154,6 +158,15 @@ TEST(Scenario, AnImpossibleValueIsReportedWhereItWasWrittenEvenInABaseFile) {
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("base.yaml:3:29: plant.storage.track_capacity"), std::string::npos) << e.what();
   }
+}
+
+TEST(Scenario, ReadsDegreesAndObstaclesOfEitherShape) {
+  const Scenario s = parseScenario("plant:\n  serve: {elevation_deg: 45}\n  arena: {obstacles: [{box: [1, 2]}]}\n", "d.yaml");
+  EXPECT_NEAR(s.loop.plant.serve.elevation, 0.7853981634, 1e-9);
+  EXPECT_EQ(s.loop.plant.arena.obstacles.at(0).shape, plant::ObstacleDef::Shape::Box);
+  EXPECT_EQ(s.loop.plant.arena.obstacles.at(0).position, Eigen::Vector2d(1, 2));
+  const std::string e = errorOf("plant:\n  arena: {obstacles: [{circle: [1, 2], box: [1, 2]}]}\n");
+  EXPECT_NE(e.find("s.yaml:2:32: plant.arena.obstacles[0].circle: an obstacle is either"), std::string::npos) << e;
 }
 
 TEST(Scenario, EveryShippedScenarioLoads) {
