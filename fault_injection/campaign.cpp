@@ -5,27 +5,14 @@
 #include <set>
 #include <sstream>
 
-#include <yaml-cpp/yaml.h>
+#include <yaml-cpp/yaml.h>  // to write generated fault sets
 
 #include "common/error.hpp"
 #include "common/random.hpp"
+#include "common/yaml_archive.hpp"
 
 namespace hil::faults {
 namespace {
-
-struct At {
-  std::string file;
-  [[noreturn]] void fail(const YAML::Node& n, const std::string& key, const std::string& why) const {
-    const YAML::Mark m = n.Mark();
-    throw ConfigError(file + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1) + ": " + key, why);
-  }
-};
-
-std::string emit(const YAML::Node& n) {
-  YAML::Emitter e;
-  e << YAML::Flow << n;
-  return e.c_str();
-}
 
 // "30 s" → "30s", "serve_start" → "serve_start": a compact, file-name-safe tag.
 std::string tag(std::string s) {
@@ -33,36 +20,55 @@ std::string tag(std::string s) {
   return s;
 }
 
-void allow(const At& at, const YAML::Node& m, const std::string& path, std::initializer_list<const char*> known) {
-  if (!m.IsMap()) at.fail(m, path, "expected a map");
-  std::set<std::string> seen;
-  for (const auto& kv : m) {
-    if (!kv.first.IsScalar()) at.fail(kv.first, path.empty() ? "(key)" : path, "keys must be plain names");
-    const std::string k = kv.first.Scalar();
-    if (!seen.insert(k).second) at.fail(kv.first, path.empty() ? k : path + "." + k, "given twice");
-    if (std::none_of(known.begin(), known.end(), [&](const char* n) { return k == n; }))
-      at.fail(kv.first, path.empty() ? k : path + "." + k, "unknown key");
-  }
-}
+struct SeedRange {
+  std::uint64_t first = 1;
+  std::uint64_t count = 0;
 
-std::vector<std::string> strings(const At& at, const YAML::Node& n, const std::string& key) {
-  std::vector<std::string> out;
-  if (!n.IsSequence()) at.fail(n, key, "expected a list");
-  for (const auto& v : n) {
-    if (!v.IsScalar()) at.fail(v, key, "expected a list of values");
-    out.push_back(v.as<std::string>());
+  template <class A>
+  void describe(A& a) {
+    a.field("first", first, "", "the first seed");
+    a.field("count", count, "", "seeds counting up from it");
+    a.required("count");
   }
-  return out;
-}
+};
 
-void matrix(const At& at, const YAML::Node& m, std::vector<FaultSetSpec>& out) {
-  allow(at, m, "fault_matrix", {"targets", "modes", "at", "for", "magnitude"});
-  for (const char* k : {"targets", "modes", "at", "for"})
-    if (!m[k]) at.fail(m, std::string("fault_matrix.") + k, "missing");
-  const auto targets = strings(at, m["targets"], "fault_matrix.targets");
-  const auto modes = strings(at, m["modes"], "fault_matrix.modes");
-  const auto starts = strings(at, m["at"], "fault_matrix.at");
-  const auto lengths = strings(at, m["for"], "fault_matrix.for");
+struct FaultSetKeys {
+  FaultSetSpec set;
+
+  template <class A>
+  void describe(A& a) {
+    a.field("name", set.name, "", "the fault set's name in run IDs");
+    a.required("name");
+    a.custom("faults", "a list of faults, as in a scenario's faults:", [&](config::YamlArchive& v) {
+      if (!v.isList()) v.fail("expected a list of faults");
+      set.faults_yaml = v.flow();
+    });
+    a.required("faults");
+  }
+};
+
+// fault_matrix: every target × mode × start × length.
+struct FaultMatrix {
+  std::vector<std::string> targets, modes, starts, lengths;
+  std::string magnitude;
+  bool with_magnitude = false;
+
+  template <class A>
+  void describe(A& a) {
+    a.field("targets", targets, "", "fault targets");
+    a.required("targets");
+    a.field("modes", modes, "", "fault modes");
+    a.required("modes");
+    a.field("at", starts, "", "window starts: durations, or events (serve_start, …)");
+    a.required("at");
+    a.field("for", lengths, "", "window lengths");
+    a.required("for");
+    if (a.field("magnitude", magnitude, "", "every fault's")) with_magnitude = true;
+  }
+  void expand(std::vector<FaultSetSpec>& out) const;
+};
+
+void FaultMatrix::expand(std::vector<FaultSetSpec>& out) const {
   for (const std::string& target : targets)
     for (const std::string& mode : modes)
       for (const std::string& start : starts)
@@ -74,69 +80,70 @@ void matrix(const At& at, const YAML::Node& m, std::vector<FaultSetSpec>& out) {
           if (start.find_first_of("0123456789") == 0) f["at"] = start;
           else f["on"] = start;
           f["for"] = length;
-          if (m["magnitude"]) f["magnitude"] = m["magnitude"];
+          if (with_magnitude) f["magnitude"] = magnitude;
           YAML::Node list(YAML::NodeType::Sequence);
           list.push_back(f);
-          out.push_back({target + "." + mode + "@" + tag(start) + "+" + tag(length), emit(list)});
+          YAML::Emitter e;
+          e << YAML::Flow << list;
+          out.push_back({target + "." + mode + "@" + tag(start) + "+" + tag(length), e.c_str()});
         }
 }
+
+// The keys of a campaign file (docs/campaign.md).
+struct CampaignKeys {
+  CampaignSpec& spec;
+  std::vector<std::string> scenarios;
+  std::vector<FaultSetKeys> fault_sets;
+  FaultMatrix matrix;
+
+  template <class A>
+  void describe(A& a) {
+    a.field("name", spec.name, "", "default: the file's name");
+    a.field("scenarios", scenarios, "", "scenario files, relative to this one");
+    a.check(!scenarios.empty(), "scenarios", "a campaign needs at least one scenario");
+    a.custom("seeds", "a list, or {first, count}", [&](config::YamlArchive& v) {
+      if (v.isMap()) readSeedRange(v);
+      else a.field("seeds", spec.seeds, "", "");
+    });
+    a.list("fault_sets", fault_sets, "fault sets, listed");
+    a.section("fault_matrix", matrix, "fault sets, generated");
+    a.field("sample", spec.sample, "", "N > 0: a seeded random N of the faulty runs");
+    a.field("sample_seed", spec.sample_seed, "", "the sample's seed");
+    a.field("tolerance", spec.tolerance, "", "a metric this much worse than golden: degraded");
+  }
+  void readSeedRange(config::YamlArchive& v) {
+    SeedRange r;
+    v.read(r);
+    v.check(r.count >= 1 && r.count <= 100000, "count", "must be in [1, 100000]");
+    spec.seeds.clear();
+    for (std::uint64_t k = 0; k < r.count; ++k) spec.seeds.push_back(r.first + k);
+  }
+};
 
 }  // namespace
 
 CampaignSpec parseCampaign(const std::string& yaml, const std::string& file, const std::filesystem::path& dir) {
-  const At at{file};
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml);
-  } catch (const YAML::ParserException& e) {
-    throw ConfigError(file + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1), e.msg);
-  }
-  allow(at, root, "", {"name", "scenarios", "seeds", "fault_sets", "fault_matrix", "sample", "sample_seed", "tolerance"});
+  config::YamlArchive root = config::YamlArchive::parse(yaml, file);
   CampaignSpec c;
   c.file = file;
-  c.name = root["name"] ? root["name"].as<std::string>() : std::filesystem::path(file).stem().string();
-  if (!root["scenarios"]) at.fail(root, "scenarios", "a campaign needs at least one scenario");
-  for (const std::string& s : strings(at, root["scenarios"], "scenarios")) {
+  c.name = std::filesystem::path(file).stem().string();
+  CampaignKeys keys{c, {}, {}, {}};
+  root.read(keys);
+  for (const std::string& s : keys.scenarios) {
     const std::filesystem::path p = dir / s;
-    if (!std::ifstream(p)) at.fail(root["scenarios"], "scenarios", "cannot read '" + p.string() + "'");
+    if (!std::ifstream(p)) root.fail("scenarios", "cannot read '" + p.string() + "'");
     c.scenarios.push_back(p);
   }
-  try {
-    if (const YAML::Node s = root["seeds"]) {
-      c.seeds.clear();
-      if (s.IsMap()) {
-        allow(at, s, "seeds", {"first", "count"});
-        const auto first = s["first"] ? s["first"].as<std::uint64_t>() : 1, count = s["count"].as<std::uint64_t>();
-        if (count == 0 || count > 100000) at.fail(s, "seeds.count", "must be in [1, 100000]");
-        for (std::uint64_t k = 0; k < count; ++k) c.seeds.push_back(first + k);
-      } else {
-        for (const auto& v : s) c.seeds.push_back(v.as<std::uint64_t>());
-      }
-      if (c.seeds.empty()) at.fail(s, "seeds", "no seed");
-    }
-    if (root["sample"]) c.sample = root["sample"].as<int>();
-    if (root["sample_seed"]) c.sample_seed = root["sample_seed"].as<std::uint64_t>();
-    if (root["tolerance"]) c.tolerance = root["tolerance"].as<double>();
-  } catch (const YAML::BadConversion& e) {
-    at.fail(root, "(campaign)", std::string("wrong type: ") + e.what());
-  }
-  if (c.sample < 0) at.fail(root["sample"], "sample", "must be >= 0");
-  if (!(c.tolerance >= 0.0 && c.tolerance < 10.0)) at.fail(root["tolerance"], "tolerance", "must be in [0, 10)");
-  if (const YAML::Node sets = root["fault_sets"]) {
-    if (!sets.IsSequence()) at.fail(sets, "fault_sets", "expected a list");
-    for (std::size_t i = 0; i < sets.size(); ++i) {
-      const std::string key = "fault_sets[" + std::to_string(i) + "]";
-      allow(at, sets[i], key, {"name", "faults"});
-      if (!sets[i]["name"] || !sets[i]["faults"] || !sets[i]["faults"].IsSequence())
-        at.fail(sets[i], key, "needs a name and a list of faults");
-      c.fault_sets.push_back({sets[i]["name"].as<std::string>(), emit(sets[i]["faults"])});
-    }
-  }
-  if (const YAML::Node m = root["fault_matrix"]) matrix(at, m, c.fault_sets);
+  root.check(!c.seeds.empty(), "seeds", "no seed");
+  root.check(c.sample >= 0, "sample", "must be >= 0");
+  root.check(c.tolerance >= 0.0 && c.tolerance < 10.0, "tolerance", "must be in [0, 10)");
+  for (const FaultSetKeys& f : keys.fault_sets) c.fault_sets.push_back(f.set);
+  keys.matrix.expand(c.fault_sets);
   for (std::size_t i = 0; i < c.fault_sets.size(); ++i) {
-    if (c.fault_sets[i].name == "none") at.fail(root, "fault_sets", "'none' names the golden run; choose another name");
+    if (c.fault_sets[i].name == "none") root.fail("fault_sets", "'none' names the golden run; choose another name");
     for (std::size_t j = 0; j < i; ++j)
-      if (c.fault_sets[i].name == c.fault_sets[j].name) at.fail(root, "fault_sets", "fault set '" + c.fault_sets[i].name + "' is named twice");
+      if (c.fault_sets[i].name == c.fault_sets[j].name)
+        root.fail("fault_sets", "fault set '" + c.fault_sets[i].name + "' is named twice");
   }
   return c;
 }

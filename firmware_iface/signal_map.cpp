@@ -4,9 +4,8 @@
 #include <fstream>
 #include <sstream>
 
-#include <yaml-cpp/yaml.h>
-
 #include "common/error.hpp"
+#include "common/yaml_archive.hpp"
 #include "firmware_iface/bench_signals.hpp"
 
 namespace hil::fwif {
@@ -29,87 +28,79 @@ static const BenchSignal* benchSignal(std::string_view name) {
 
 namespace {
 
-struct Located {
-  std::string file;
-  [[noreturn]] void fail(const YAML::Node& n, const std::string& key, const std::string& why) const {
-    throw ConfigError(file + ":" + std::to_string(n.Mark().line + 1) + ":" + std::to_string(n.Mark().column + 1) +
-                          ": " + key,
-                      why);
+// "MESSAGE.SIGNAL": a signal of the firmware's DBC, as a map names it.
+struct DbcSignalName {
+  std::string message, signal;
+
+  static std::string fromText(const std::string& s, DbcSignalName& out) {
+    const auto dot = s.find('.');
+    if (dot == std::string::npos || dot == 0 || dot + 1 == s.size()) return "expected MESSAGE.SIGNAL";
+    out = {s.substr(0, dot), s.substr(dot + 1)};
+    return "";
   }
-  std::string where(const YAML::Node& n) const { return file + ":" + std::to_string(n.Mark().line + 1); }
+  std::string toText() const { return message + "." + signal; }
 };
 
-// "MESSAGE.SIGNAL" → the two names.
-bool splitTarget(const std::string& s, SignalBinding& b) {
-  const auto dot = s.find('.');
-  if (dot == std::string::npos || dot == 0 || dot + 1 == s.size()) return false;
-  b.message = s.substr(0, dot);
-  b.signal = s.substr(dot + 1);
-  return true;
-}
+// The keys of a binding's long form (docs/signal_map.md).
+struct BindingKeys {
+  SignalBinding& b;
+  DbcSignalName name;
 
-SignalBinding parseBinding(const Located& at, const std::string& key, const YAML::Node& v) {
+  template <class A>
+  void describe(A& a) {
+    a.field("signal", name, "", "MESSAGE.SIGNAL in the firmware's DBC");
+    a.required("signal");
+    if (a.field("scale", b.scale, "", "DBC value = bench value · scale + offset")) b.explicit_scale = true;
+    a.check(b.scale != 0.0, "scale", "must be finite and non-zero");
+    a.field("offset", b.offset, "", "added after the scale");
+    if (std::string unit; a.field("unit", unit, "", "the DBC side's unit")) b.unit = unit;
+  }
+};
+
+SignalBinding readBinding(config::YamlArchive& v) {
   SignalBinding b;
-  b.where = at.where(v);
-  if (v.IsScalar()) {
-    if (!splitTarget(v.as<std::string>(), b)) at.fail(v, key, "expected MESSAGE.SIGNAL");
-    return b;
+  b.where = v.file() + ":" + std::to_string(v.location().line);
+  DbcSignalName name;
+  if (v.isMap()) {
+    BindingKeys keys{b, {}};
+    v.read(keys);
+    name = keys.name;
+  } else if (const std::string why = DbcSignalName::fromText(v.scalar("MESSAGE.SIGNAL or a map with 'signal'"), name);
+             !why.empty()) {
+    v.fail(why);
   }
-  if (!v.IsMap()) at.fail(v, key, "expected MESSAGE.SIGNAL or a map with 'signal'");
-  for (const auto& kv : v) {
-    const std::string k = kv.first.as<std::string>();
-    const YAML::Node& x = kv.second;
-    try {
-      if (k == "signal") {
-        if (!splitTarget(x.as<std::string>(), b)) at.fail(x, key + ".signal", "expected MESSAGE.SIGNAL");
-      } else if (k == "scale") {
-        b.scale = x.as<double>();
-        b.explicit_scale = true;
-        if (!std::isfinite(b.scale) || b.scale == 0.0) at.fail(x, key + ".scale", "must be finite and non-zero");
-      } else if (k == "offset") {
-        b.offset = x.as<double>();
-      } else if (k == "unit") {
-        b.unit = x.as<std::string>();
-      } else {
-        at.fail(kv.first, key + "." + k, "unknown key (expected signal, scale, offset, unit)");
-      }
-    } catch (const YAML::BadConversion&) {
-      at.fail(x, key + "." + k, "wrong type");
-    }
-  }
-  if (b.message.empty()) at.fail(v, key, "missing 'signal: MESSAGE.SIGNAL'");
+  b.message = name.message;
+  b.signal = name.signal;
   return b;
 }
+
+// The keys of a signal map file.
+struct MapKeys {
+  std::string version;
+  SignalMap map;
+
+  template <class A>
+  void describe(A& a) {
+    a.field("version", version, "", "1");
+    a.custom("signals", "bench signal → MESSAGE.SIGNAL", [&](config::YamlArchive& v) {
+      if (!v.isMap()) v.fail("expected a map of bench signal → MESSAGE.SIGNAL");
+      for (config::YamlEntry& e : v.entries()) {
+        if (benchSignal(e.key) == nullptr) throw ConfigError(e.key_at, e.value.path(), "not a bench signal (see docs/signal_map.md)");
+        map.bindings[e.key] = readBinding(e.value);
+      }
+    });
+  }
+};
 
 }  // namespace
 
 SignalMap parseSignalMap(std::string_view yaml, const std::string& file) {
-  const Located at{file};
-  YAML::Node root;
-  try {
-    root = YAML::Load(std::string(yaml));
-  } catch (const YAML::ParserException& e) {
-    throw ConfigError(file + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1),
-                      e.msg);
-  }
-  if (!root.IsMap()) at.fail(root, "(top)", "expected a map with 'version' and 'signals'");
-  for (const auto& kv : root) {
-    const std::string k = kv.first.as<std::string>();
-    if (k != "version" && k != "signals") at.fail(kv.first, k, "unknown key (expected version, signals)");
-  }
-  if (!root["version"] || root["version"].as<std::string>() != "1")
-    at.fail(root, "version", "must be 1");
-  const YAML::Node signals = root["signals"];
-  if (!signals || !signals.IsMap()) at.fail(root, "signals", "expected a map of bench signal → MESSAGE.SIGNAL");
-  SignalMap map;
-  for (const auto& kv : signals) {
-    const std::string name = kv.first.as<std::string>();
-    const std::string key = "signals." + name;
-    if (benchSignal(name) == nullptr) at.fail(kv.first, key, "not a bench signal (see docs/signal_map.md)");
-    if (map.bindings.count(name) != 0) at.fail(kv.first, key, "bound twice");
-    map.bindings[name] = parseBinding(at, key, kv.second);
-  }
-  return map;
+  config::YamlArchive root = config::YamlArchive::parse(std::string(yaml), file);
+  MapKeys keys;
+  root.read(keys);
+  root.check(keys.version == "1", "version", "must be 1");
+  root.check(root.has("signals"), "signals", "expected a map of bench signal → MESSAGE.SIGNAL");
+  return keys.map;
 }
 
 SignalMap loadSignalMap(const std::filesystem::path& path) {

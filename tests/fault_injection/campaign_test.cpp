@@ -68,6 +68,22 @@ TEST(Campaign, RefusesBadCampaignFilesWithFileLineAndKey) {
   EXPECT_NE(error("scenarios: [smoke.yaml]\nseed: [1]\n").find("c.yaml:2:1: seed"), std::string::npos);
   EXPECT_NE(error("seeds: [1]\n").find("scenarios"), std::string::npos);
   EXPECT_NE(error("scenarios: [smoke.yaml]\nfault_sets: [{name: none, faults: []}]\n").find("golden run"), std::string::npos);
+  EXPECT_EQ(error("scenarios: [smoke.yaml]\ntolerance: lots\n"), "c.yaml:2:12: tolerance: expected a number, got 'lots'");
+  EXPECT_EQ(error("scenarios: [smoke.yaml]\nseeds: {first: 2}\n"), "c.yaml:2:8: seeds.count: missing: this key is required");
+  EXPECT_EQ(error("scenarios: [smoke.yaml]\nseeds: {count: 0}\n"), "c.yaml:2:16: seeds.count: must be in [1, 100000]");
+  EXPECT_EQ(error("scenarios: [smoke.yaml]\nfault_sets: [{name: a, faults: 3}]\n"),
+            "c.yaml:2:32: fault_sets[0].faults: expected a list of faults");
+  EXPECT_EQ(error("scenarios: [smoke.yaml]\nfault_matrix: {targets: [gnss], at: [1 s], for: [1 s]}\n"),
+            "c.yaml:2:15: fault_matrix.modes: missing: this key is required");
+  EXPECT_EQ(error("scenarios: [smoke.yaml]\nsample: 1\nsample: 2\n"), "c.yaml:3:1: sample: given twice (only one would count)");
+}
+
+TEST(Campaign, KeepsAListedFaultSetsTextAndTheMatrixMagnitude) {
+  const CampaignSpec c = spec("scenarios: [smoke.yaml]\nfault_sets:\n  - name: a\n    faults:\n      - {target: imu, mode: noise, magnitude: 0.5}\n"
+                              "fault_matrix: {targets: [gnss], modes: [bias], at: [1 s], for: [2 s], magnitude: 0.25}\n");
+  ASSERT_EQ(c.fault_sets.size(), 2u);
+  EXPECT_EQ(c.fault_sets[0].faults_yaml, "- {target: imu, mode: noise, magnitude: 0.5}");  // as the file wrote it
+  EXPECT_EQ(c.fault_sets[1].faults_yaml, "[{target: gnss, mode: bias, at: 1 s, for: 2 s, magnitude: 0.25}]");
 }
 
 }  // namespace

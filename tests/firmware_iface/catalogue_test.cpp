@@ -125,8 +125,12 @@ TEST(Catalogue, RejectsMapsThatCannotWorkNamingTheLine) {
   EXPECT_EQ(errorOf("version: 1\nsignals:\n  encoders.left_counts: ODOMETRY.L\n"),
             "signals.wheel_cmd: the firmware's wheel command must be bound: the bench cannot drive without it");
   EXPECT_EQ(errorOf("version: 1\nsignals:\n  wheel_cmd.left_rpm: {signal: MOTOR.LeftSpeed, gain: 2}\n"),
-            "m.yaml:3:49: signals.wheel_cmd.left_rpm.gain: unknown key (expected signal, scale, offset, unit)");
-  EXPECT_EQ(errorOf("version: 2\nsignals: {}\n"), "m.yaml:1:1: version: must be 1");
+            "m.yaml:3:49: signals.wheel_cmd.left_rpm.gain: unknown key (expected one of: signal, scale, offset, unit)");
+  EXPECT_EQ(errorOf("version: 1\nsignals:\n  wheel_cmd.left_rpm: {signal: MOTOR.LeftSpeed, scale: big}\n"),
+            "m.yaml:3:56: signals.wheel_cmd.left_rpm.scale: expected a number, got 'big'");
+  EXPECT_EQ(errorOf("version: 1\nsignals:\n  wheel_cmd.left_rpm: M.L\n  wheel_cmd.left_rpm: M.R\n"),
+            "m.yaml:4:3: signals.wheel_cmd.left_rpm: given twice (only one would count)");
+  EXPECT_EQ(errorOf("version: 2\nsignals: {}\n"), "m.yaml:1:10: version: must be 1");
   EXPECT_NE(errorOf("version: 1\nsignals: [\n").find("m.yaml:"), std::string::npos);
 }
 
