@@ -138,6 +138,11 @@ add_test(NAME FirmwareCoreBuildsForCortexM4WithoutHeapExceptionsOrDouble
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/firmware/cross_build_check.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(FirmwareCoreBuildsForCortexM4WithoutHeapExceptionsOrDouble PROPERTIES LABELS "firmware;cross" SKIP_RETURN_CODE 77)
 
+# docs/scenario.md's key tables are the describe() lists' (tools/hil_config_doc --write updates them).
+add_test(NAME ScenarioDocKeyTablesMatchTheDescribeLists
+  COMMAND hil_config_doc --check ${PROJECT_SOURCE_DIR}/docs/scenario.md)
+set_tests_properties(ScenarioDocKeyTablesMatchTheDescribeLists PROPERTIES LABELS "bench;docs")
+
 add_test(NAME HilbenchCommandLineReportsAndExitStatuses
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench/cli_test.sh $<TARGET_FILE:hilbench> ${PROJECT_SOURCE_DIR}
           $<TARGET_FILE:hil_scripted_firmware>)

@@ -5,3 +5,4 @@ hil_add_program(plan_compare SOURCES plan_compare.cpp DEPS hil::firmware_core CL
 hil_add_program(train_pid SOURCES train_pid.cpp DEPS hil::firmware_core hil::common CLI11::CLI11)
 hil_add_program(hilbench SOURCES hilbench.cpp DEPS hil::bench CLI11::CLI11)
 add_dependencies(hilbench hil_fw_host)
+hil_add_program(hil_config_doc SOURCES hil_config_doc.cpp DEPS hil::bench CLI11::CLI11)

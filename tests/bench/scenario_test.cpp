@@ -169,6 +169,19 @@ TEST(Scenario, ReadsDegreesAndObstaclesOfEitherShape) {
   EXPECT_NE(e.find("s.yaml:2:32: plant.arena.obstacles[0].circle: an obstacle is either"), std::string::npos) << e;
 }
 
+TEST(Scenario, EveryExampleInItsDocReads) {
+  std::ifstream in(HIL_SOURCE_DIR "/docs/scenario.md");
+  const std::string doc((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  int examples = 0;
+  for (auto at = doc.find("```yaml\n"); at != std::string::npos; at = doc.find("```yaml\n", at + 1)) {
+    const auto from = at + 8, to = doc.find("```", from);
+    SCOPED_TRACE(doc.substr(from, to - from));
+    EXPECT_NO_THROW(parseScenario(doc.substr(from, to - from), "example.yaml", HIL_SOURCE_DIR "/bench/scenarios"));
+    ++examples;
+  }
+  EXPECT_GE(examples, 1);
+}
+
 TEST(Scenario, EveryShippedScenarioLoads) {
   for (const auto& f : std::filesystem::directory_iterator(HIL_SOURCE_DIR "/bench/scenarios")) {
     SCOPED_TRACE(f.path().string());
