@@ -88,7 +88,7 @@ std::string reportJson(const Scenario& s, const RunResult& r) {
   j["verdict"] = std::string(toString(r.verdict));
   j["reason"] = r.reason;
   j["scenario"] = {{"name", s.name}, {"description", s.description}, {"files", s.files}, {"hash", hexHash(s.hash)}};
-  j["seed"] = s.seed;
+  j["seed"] = s.loop.seed;
   j["firmware"] = {{"identity", r.firmware}, {"hash", hexHash(r.firmware_hash)}};
   j["sim_time_s"] = r.reached.toSeconds();
   j["wall_time_s"] = r.wall_seconds;

@@ -10,7 +10,7 @@ function(hil_add_test name)
 endfunction()
 
 hil_add_test(hil_common_tests
-  SOURCES common/sim_time_test.cpp common/random_test.cpp
+  SOURCES common/sim_time_test.cpp common/random_test.cpp common/yaml_archive_test.cpp common/config_doc_test.cpp
   DEPS hil::common
   LABELS common)
 
@@ -137,6 +137,11 @@ hil_add_test(hil_firmware_crosscheck_tests
 add_test(NAME FirmwareCoreBuildsForCortexM4WithoutHeapExceptionsOrDouble
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/firmware/cross_build_check.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(FirmwareCoreBuildsForCortexM4WithoutHeapExceptionsOrDouble PROPERTIES LABELS "firmware;cross" SKIP_RETURN_CODE 77)
+
+# docs/scenario.md's key tables are the describe() lists' (tools/hil_config_doc --write updates them).
+add_test(NAME ScenarioDocKeyTablesMatchTheDescribeLists
+  COMMAND hil_config_doc --check ${PROJECT_SOURCE_DIR}/docs/scenario.md)
+set_tests_properties(ScenarioDocKeyTablesMatchTheDescribeLists PROPERTIES LABELS "bench;docs")
 
 add_test(NAME HilbenchCommandLineReportsAndExitStatuses
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench/cli_test.sh $<TARGET_FILE:hilbench> ${PROJECT_SOURCE_DIR}
