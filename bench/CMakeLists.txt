@@ -5,6 +5,9 @@ find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc)
 find_package(PNG REQUIRED)
 find_package(SQLite3 REQUIRED)
 
+# Each check is one checks/<name>_check.cpp (and its header), listed in checks/check_list.hpp.
+file(GLOB CHECK_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/checks/*_check.cpp)
+
 hil_add_module(bench
   SOURCES
     actuation.cpp
@@ -12,17 +15,7 @@ hil_add_module(bench
     campaign_report.cpp
     campaign_runner.cpp
     checks/check.cpp
-    checks/check_defs.cpp
-    checks/checks.cpp
-    checks/command_check.cpp
-    checks/cycle_check.cpp
-    checks/estimator_check.cpp
-    checks/latency_check.cpp
-    checks/loop_time_check.cpp
-    checks/mission_check.cpp
-    checks/protocol_check.cpp
-    checks/safety_check.cpp
-    checks/serve_check.cpp
+    ${CHECK_SOURCES}
     closed_loop.cpp
     firmware_attachment.cpp
     firmware_process.cpp

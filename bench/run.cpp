@@ -4,7 +4,6 @@
 #include <memory>
 #include <optional>
 
-#include "bench/checks/checks.hpp"
 #include "bench/closed_loop.hpp"
 #include "bench/firmware_attachment.hpp"
 #include "bench/taps/end_conditions.hpp"
@@ -60,7 +59,7 @@ RunResult runScenario(const Scenario& s, const RunOptions& opt) {
   r.firmware_hash = firmware.hash();
   std::optional<fwif::FrameLog> log;
   if (!opt.out.empty()) log.emplace(fwif::FrameLog::Paths{opt.out / "frames.log", {}, {}});
-  std::vector<std::unique_ptr<Check>> checks = makeChecks(s.checks, catalogue, s.loop.plant);
+  std::vector<std::unique_ptr<Check>> checks = s.checks.make({catalogue, s.loop.plant});
   if (!firmware.connected()) {
     r.verdict = Verdict::Crash;
     r.reason = firmware.failure();

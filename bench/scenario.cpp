@@ -72,8 +72,8 @@ void Scenario::validate() const {
   v.check(firmware.link == "unix" || firmware.link.rfind("unix?", 0) == 0 || firmware.link.find("://") != std::string::npos,
           "link", "expected 'unix', 'unix?spin_us=50' or a link URL such as socketcan://vcan0");
   checks.validate("checks");
-  if (checks.safety.enabled)
-    v.check(checks.safety.settle < end_after_standby, "checks.safety.settle",
+  if (checks.get<SafetyCheckDef>().enabled)
+    v.check(checks.get<SafetyCheckDef>().settle < end_after_standby, "checks.safety.settle",
             "must be shorter than end_after_standby, or motion after Standby is never checked");
   loop.plant.validate("plant");
   loop.sensors.validate("sensors");

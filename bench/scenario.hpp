@@ -10,7 +10,7 @@
 #include <string_view>
 #include <vector>
 
-#include "bench/checks/check_defs.hpp"
+#include "bench/checks/check_list.hpp"
 #include "bench/closed_loop.hpp"
 
 namespace hil::bench {

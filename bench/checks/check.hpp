@@ -17,6 +17,13 @@
 #include "plant/events.hpp"
 #include "plant/truth.hpp"
 
+namespace hil::fwif {
+class Catalogue;
+}
+namespace hil::plant {
+struct PlantDef;
+}
+
 namespace hil::bench {
 
 // FW_STATE.State values (robot.dbc's value table) the checks and the run loop look for.
@@ -42,6 +49,12 @@ class Check : public StopTap {
  public:
   // The run ended at `end` (early, or with a firmware failure when `firmware_failed`).
   virtual CheckResult finish(SimTime end, bool firmware_failed) = 0;
+};
+
+// What a check may need to know about the run besides its budgets.
+struct CheckContext {
+  const fwif::Catalogue& catalogue;  // the firmware's messages and their cycle times
+  const plant::PlantDef& plant;      // the robot's geometry and limits
 };
 
 inline constexpr std::size_t kMaxEvidence = 10;

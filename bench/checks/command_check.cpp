@@ -3,7 +3,11 @@
 #include <cmath>
 #include <cstdio>
 
-#include "bench/checks/checks.hpp"
+#include "bench/checks/command_check.hpp"
+
+#include "plant/plant_def.hpp"
+
+#include "common/error.hpp"
 #include "common/units.hpp"
 
 namespace hil::bench {
@@ -74,8 +78,12 @@ class CommandCheck final : public Check {
 
 }  // namespace
 
-std::unique_ptr<Check> makeCommandCheck(const CommandCheckDef& def, const plant::PlantDef& plant) {
-  return std::make_unique<CommandCheck>(def, plant);
+void CommandCheckDef::validate(const std::string& at) const {
+  const Validator v(at);
+  v.check(max_rpm > 0.0, "max_rpm", "must be > 0", max_rpm);
+  v.check(max_yaw_accel > 0.0, "max_yaw_accel", "must be > 0", max_yaw_accel);
 }
+
+std::unique_ptr<Check> makeCheck(const CommandCheckDef& def, const CheckContext& context) { return std::make_unique<CommandCheck>(def, context.plant); }
 
 }  // namespace hil::bench

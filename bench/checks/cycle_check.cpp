@@ -6,7 +6,11 @@
 #include <cstdio>
 #include <vector>
 
-#include "bench/checks/checks.hpp"
+#include "bench/checks/cycle_check.hpp"
+
+#include "firmware_iface/catalogue.hpp"
+
+#include "common/error.hpp"
 
 namespace hil::bench {
 namespace {
@@ -103,8 +107,12 @@ class CycleCheck final : public Check {
 
 }  // namespace
 
-std::unique_ptr<Check> makeCycleCheck(const CycleCheckDef& def, const fwif::Catalogue& catalogue) {
-  return std::make_unique<CycleCheck>(def, catalogue);
+void CycleCheckDef::validate(const std::string& at) const {
+  const Validator v(at);
+  v.check(tolerance >= SimTime::zero(), "tolerance", "must be >= 0");
+  v.check(heartbeat_gap > SimTime::zero(), "heartbeat_gap", "must be > 0");
 }
+
+std::unique_ptr<Check> makeCheck(const CycleCheckDef& def, const CheckContext& context) { return std::make_unique<CycleCheck>(def, context.catalogue); }
 
 }  // namespace hil::bench

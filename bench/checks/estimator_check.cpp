@@ -3,7 +3,9 @@
 #include <cmath>
 #include <cstdio>
 
-#include "bench/checks/checks.hpp"
+#include "bench/checks/estimator_check.hpp"
+
+#include "common/error.hpp"
 #include "bench/checks/metrics.hpp"
 #include "common/units.hpp"
 
@@ -71,6 +73,11 @@ class EstimatorCheck final : public Check {
 
 }  // namespace
 
-std::unique_ptr<Check> makeEstimatorCheck(const EstimatorCheckDef& def) { return std::make_unique<EstimatorCheck>(def); }
+void EstimatorCheckDef::validate(const std::string& at) const {
+  const Validator v(at);
+  v.check(mean > 0.0 && max >= mean, "max", "needs 0 < mean <= max");
+}
+
+std::unique_ptr<Check> makeCheck(const EstimatorCheckDef& def, const CheckContext&) { return std::make_unique<EstimatorCheck>(def); }
 
 }  // namespace hil::bench

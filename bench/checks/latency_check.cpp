@@ -5,7 +5,9 @@
 #include <deque>
 #include <vector>
 
-#include "bench/checks/checks.hpp"
+#include "bench/checks/latency_check.hpp"
+
+#include "common/error.hpp"
 
 namespace hil::bench {
 namespace {
@@ -54,6 +56,11 @@ class LatencyCheck final : public Check {
 
 }  // namespace
 
-std::unique_ptr<Check> makeLatencyCheck(const LatencyCheckDef& def) { return std::make_unique<LatencyCheck>(def); }
+void LatencyCheckDef::validate(const std::string& at) const {
+  const Validator v(at);
+  v.check(max > SimTime::zero(), "max", "must be > 0");
+}
+
+std::unique_ptr<Check> makeCheck(const LatencyCheckDef& def, const CheckContext&) { return std::make_unique<LatencyCheck>(def); }
 
 }  // namespace hil::bench

@@ -3,7 +3,9 @@
 #include <cmath>
 #include <cstdio>
 
-#include "bench/checks/checks.hpp"
+#include "bench/checks/loop_time_check.hpp"
+
+#include "common/error.hpp"
 
 namespace hil::bench {
 namespace {
@@ -51,6 +53,11 @@ class LoopTimeCheck final : public Check {
 
 }  // namespace
 
-std::unique_ptr<Check> makeLoopTimeCheck(const LoopTimeCheckDef& def) { return std::make_unique<LoopTimeCheck>(def); }
+void LoopTimeCheckDef::validate(const std::string& at) const {
+  const Validator v(at);
+  v.check(max_us > 0 && max_overruns >= 0, "max_us", "needs max_us > 0, max_overruns >= 0");
+}
+
+std::unique_ptr<Check> makeCheck(const LoopTimeCheckDef& def, const CheckContext&) { return std::make_unique<LoopTimeCheck>(def); }
 
 }  // namespace hil::bench

@@ -8,7 +8,9 @@
 #include <cstdio>
 #include <vector>
 
-#include "bench/checks/checks.hpp"
+#include "bench/checks/mission_check.hpp"
+
+#include "common/error.hpp"
 #include "bench/checks/metrics.hpp"
 
 namespace hil::bench {
@@ -115,8 +117,13 @@ class MissionCheck final : public Check {
 
 }  // namespace
 
-std::unique_ptr<Check> makeMissionCheck(const MissionCheckDef& def) {
-  return std::make_unique<MissionCheck>(def);
+void MissionCheckDef::validate(const std::string& at) const {
+  const Validator v(at);
+  v.check(collected >= -1 && cleared >= -1, "collected", "must be >= 0, or -1 for all");
+  v.check(v0 > 0.0, "v0", "must be > 0", v0);
+  v.check(min_speed_rate >= 0.0, "min_speed_rate", "must be >= 0", min_speed_rate);
 }
+
+std::unique_ptr<Check> makeCheck(const MissionCheckDef& def, const CheckContext&) { return std::make_unique<MissionCheck>(def); }
 
 }  // namespace hil::bench

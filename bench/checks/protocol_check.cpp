@@ -2,7 +2,9 @@
 // A firmware that also sends well-formed commands is not excused its malformed ones.
 #include <cstdio>
 
-#include "bench/checks/checks.hpp"
+#include "bench/checks/protocol_check.hpp"
+
+#include "common/error.hpp"
 
 namespace hil::bench {
 namespace {
@@ -35,6 +37,11 @@ class ProtocolCheck final : public Check {
 
 }  // namespace
 
-std::unique_ptr<Check> makeProtocolCheck(const ProtocolCheckDef& def) { return std::make_unique<ProtocolCheck>(def); }
+void ProtocolCheckDef::validate(const std::string& at) const {
+  const Validator v(at);
+  v.check(max_bad_frames >= 0, "max_bad_frames", "must be >= 0", max_bad_frames);
+}
+
+std::unique_ptr<Check> makeCheck(const ProtocolCheckDef& def, const CheckContext&) { return std::make_unique<ProtocolCheck>(def); }
 
 }  // namespace hil::bench

@@ -2,7 +2,9 @@
 // the firmware reports Standby (truth speed above the budget once the settle time has passed).
 #include <cstdio>
 
-#include "bench/checks/checks.hpp"
+#include "bench/checks/safety_check.hpp"
+
+#include "common/error.hpp"
 
 namespace hil::bench {
 namespace {
@@ -58,6 +60,13 @@ class SafetyCheck final : public Check {
 
 }  // namespace
 
-std::unique_ptr<Check> makeSafetyCheck(const SafetyCheckDef& def) { return std::make_unique<SafetyCheck>(def); }
+void SafetyCheckDef::validate(const std::string& at) const {
+  const Validator v(at);
+  v.check(max_collisions >= 0, "max_collisions", "must be >= 0", max_collisions);
+  v.check(still_speed >= 0.0, "still_speed", "must be >= 0", still_speed);
+  v.check(settle >= SimTime::zero(), "settle", "must be >= 0");
+}
+
+std::unique_ptr<Check> makeCheck(const SafetyCheckDef& def, const CheckContext&) { return std::make_unique<SafetyCheck>(def); }
 
 }  // namespace hil::bench

@@ -5,7 +5,9 @@
 #include <cmath>
 #include <cstdio>
 
-#include "bench/checks/checks.hpp"
+#include "bench/checks/serve_check.hpp"
+
+#include "common/error.hpp"
 
 namespace hil::bench {
 namespace {
@@ -106,6 +108,14 @@ class ServeCheck final : public Check {
 
 }  // namespace
 
-std::unique_ptr<Check> makeServeCheck(const ServeCheckDef& def) { return std::make_unique<ServeCheck>(def); }
+void ServeCheckDef::validate(const std::string& at) const {
+  const Validator v(at);
+  v.check(clearing_radius > 0.0, "clearing_radius", "must be > 0", clearing_radius);
+  v.check(max_duration > SimTime::zero(), "max_duration", "must be > 0");
+  v.check(empty_running >= SimTime::zero(), "empty_running", "must be >= 0");
+  v.check(resume_within > SimTime::zero(), "resume_within", "must be > 0");
+}
+
+std::unique_ptr<Check> makeCheck(const ServeCheckDef& def, const CheckContext&) { return std::make_unique<ServeCheck>(def); }
 
 }  // namespace hil::bench

@@ -1,10 +1,11 @@
 // Each check against hand-made frame sequences: it passes a well-behaved sequence and fails the
 // misbehaviour it exists for, with evidence naming the time and the frame.
-#include "bench/checks/checks.hpp"
+#include "bench/checks/check_list.hpp"
 
 #include <gtest/gtest.h>
 
 #include "bench/actuation.hpp"
+#include "common/error.hpp"
 
 namespace hil::bench {
 namespace {
@@ -21,6 +22,7 @@ struct Feed {
   std::vector<fwif::CanFrame> sensor_frames;  // what the firmware was sent at the stop
   FirmwareState state;
 
+  CheckContext context() const { return {cat, plant}; }
   Feed() {
     truth.storage.track_capacity = 8;
     frames.reserve(100000);
@@ -64,11 +66,11 @@ bool mentions(const CheckResult& r, const std::string& text) {
 
 TEST(Checks, CyclesPassOnTimeAndFailAMotorCommandEvery8ms) {
   Feed ok;
-  auto good = makeCycleCheck({}, ok.cat);
+  auto good = makeCheck(CycleCheckDef{}, ok.context());
   ok.healthy(*good, SimTime::s(2));
   EXPECT_TRUE(good->finish(SimTime::s(2), false).passed);
   Feed late;
-  auto bad = makeCycleCheck({}, late.cat);
+  auto bad = makeCheck(CycleCheckDef{}, late.context());
   late.healthy(*bad, SimTime::s(2), SimTime::ms(8));
   const CheckResult r = bad->finish(SimTime::s(2), false);
   EXPECT_FALSE(r.passed);
@@ -80,7 +82,7 @@ TEST(Checks, CyclesPassOnTimeAndFailAMotorCommandEvery8ms) {
 
 TEST(Checks, CyclesFailASkippedHeartbeat) {
   Feed f;
-  auto c = makeCycleCheck({}, f.cat);
+  auto c = makeCheck(CycleCheckDef{}, f.context());
   f.add(Group::FwState, {4, 1, 0, 0, 0, 0});
   f.at(*c, SimTime::ms(100));
   f.add(Group::FwState, {4, 3, 0, 0, 0, 0});
@@ -91,7 +93,7 @@ TEST(Checks, CyclesFailASkippedHeartbeat) {
 
 TEST(Checks, CommandsFailAnOutOfRangeWheelTargetAndAJumpInTurnRate) {
   Feed f;
-  auto c = makeCommandCheck({}, f.plant);
+  auto c = makeCheck(CommandCheckDef{}, f.context());
   f.add(Group::WheelCmd, {50.0, 50.0, 0});
   f.at(*c, SimTime::ms(0));
   f.add(Group::WheelCmd, {50.0, 500.0, 0});
@@ -101,14 +103,14 @@ TEST(Checks, CommandsFailAnOutOfRangeWheelTargetAndAJumpInTurnRate) {
   EXPECT_TRUE(mentions(r, "wheel target 50.0 / 500.0 rpm beyond 200.0"));
   EXPECT_TRUE(mentions(r, "angular acceleration"));
   Feed g;
-  auto smooth = makeCommandCheck({}, g.plant);
+  auto smooth = makeCheck(CommandCheckDef{}, g.context());
   g.healthy(*smooth, SimTime::s(1));
   EXPECT_TRUE(smooth->finish(SimTime::s(1), false).passed);
 }
 
 TEST(Checks, ServeFailsWhenStartedAwayFromTheClearingPoint) {
   Feed f;
-  auto c = makeServeCheck({});
+  auto c = makeCheck(ServeCheckDef{}, f.context());
   f.truth.chassis.pose.position = {3.0, 3.0};
   f.truth.storage.in_track = 8;
   f.add(Group::MechCmd, {0, 1, 1, 1, 0});
@@ -124,7 +126,7 @@ TEST(Checks, ServeFailsWhenStartedAwayFromTheClearingPoint) {
 
 TEST(Checks, ServeFailsWhenItNeverStopsAndWhenTheFeedRunsOnAnEmptyStorage) {
   Feed f;
-  auto c = makeServeCheck({});
+  auto c = makeCheck(ServeCheckDef{}, f.context());
   f.truth.storage.in_track = 3;
   f.add(Group::MechCmd, {0, 1, 1, 1, 0});
   f.at(*c, SimTime::s(10));
@@ -138,7 +140,7 @@ TEST(Checks, ServeFailsWhenItNeverStopsAndWhenTheFeedRunsOnAnEmptyStorage) {
 
 TEST(Checks, ServePassesAGoodCycleAndFailsWhenCollectingDoesNotResume) {
   Feed f;
-  auto c = makeServeCheck({});
+  auto c = makeCheck(ServeCheckDef{}, f.context());
   f.truth.storage.in_track = 8;
   f.add(Group::MechCmd, {0, 1, 1, 1, 0});
   f.at(*c, SimTime::s(10));
@@ -155,7 +157,7 @@ TEST(Checks, ServePassesAGoodCycleAndFailsWhenCollectingDoesNotResume) {
 
 TEST(Checks, LatencyFailsWhenSensorFramesGoUnanswered) {
   Feed f;
-  auto c = makeLatencyCheck({});
+  auto c = makeCheck(LatencyCheckDef{}, f.context());
   f.at(*c, SimTime::ms(0), 3);
   f.at(*c, SimTime::ms(15), 0);
   f.add(Group::WheelCmd, {0, 0, 0});
@@ -167,7 +169,7 @@ TEST(Checks, LatencyFailsWhenSensorFramesGoUnanswered) {
 
 TEST(Checks, EstimatorFailsAPoseFarFromTheTruth) {
   Feed f;
-  auto c = makeEstimatorCheck({});
+  auto c = makeCheck(EstimatorCheckDef{}, f.context());
   f.add(Group::FwState, {2, 0, 0, 0, 0, 0});
   f.add(Group::Pose, {1.0, 0.0, 0.0, 0.0});
   f.at(*c, SimTime::s(2));
@@ -179,7 +181,7 @@ TEST(Checks, EstimatorFailsAPoseFarFromTheTruth) {
 
 TEST(Checks, SafetyFailsACollisionAndMotionAfterStandby) {
   Feed f;
-  auto c = makeSafetyCheck({});
+  auto c = makeCheck(SafetyCheckDef{}, f.context());
   plant::PlantEvent hit;
   hit.kind = plant::EventKind::CollisionBegin;
   hit.time = SimTime::s(3);
@@ -197,7 +199,7 @@ TEST(Checks, SafetyFailsACollisionAndMotionAfterStandby) {
 
 TEST(Checks, MissionCountsABallCollectedTwiceOnce) {
   Feed f;
-  auto c = makeMissionCheck({});
+  auto c = makeCheck(MissionCheckDef{}, f.context());
   f.truth.floor.resize(2);
   f.at(*c, SimTime::zero());
   plant::PlantEvent cap;
@@ -212,7 +214,7 @@ TEST(Checks, MissionCountsABallCollectedTwiceOnce) {
 
 TEST(Checks, ProtocolFailsUndecodableFirmwareFrames) {
   Feed f;
-  auto c = makeProtocolCheck({});
+  auto c = makeCheck(ProtocolCheckDef{}, f.context());
   fwif::CanFrame junk;
   junk.id = 0x7A0;
   junk.len = 8;
@@ -225,7 +227,7 @@ TEST(Checks, ProtocolFailsUndecodableFirmwareFrames) {
 
 TEST(Checks, LoopTimeFailsASlowLoopAndOverruns) {
   Feed f;
-  auto c = makeLoopTimeCheck({});
+  auto c = makeCheck(LoopTimeCheckDef{}, f.context());
   f.add(Group::LoopTiming, {100, 3000, 2, 10});
   f.at(*c, SimTime::s(1));
   const CheckResult r = c->finish(SimTime::s(1), false);
@@ -235,7 +237,7 @@ TEST(Checks, LoopTimeFailsASlowLoopAndOverruns) {
 
 TEST(Checks, MissionMeasuresTheRouteInCollectionOrderAndTheTimeLimit) {
   Feed f;
-  auto c = makeMissionCheck({});
+  auto c = makeCheck(MissionCheckDef{}, f.context());
   f.truth.floor.resize(2);
   f.at(*c, SimTime::zero());
   plant::PlantEvent cap;
@@ -260,6 +262,22 @@ TEST(Checks, MissionMeasuresTheRouteInCollectionOrderAndTheTimeLimit) {
   EXPECT_NEAR(r.metrics.at("t_limit_s"), 2.0 * 12.0 / 0.5, 1e-9);    // eq. 21
   EXPECT_NEAR(r.metrics.at("t_s"), 31.0, 1e-9);                      // 40 s less the serve from 31 to 40 s
   EXPECT_TRUE(r.passed) << r.summary;
+}
+
+TEST(CheckList, MakesEveryEnabledCheckInListOrderWithTheNameItsBudgetsAreReadUnder) {
+  Feed f;
+  ChecksDef defs;
+  defs.get<LatencyCheckDef>().enabled = false;
+  std::vector<std::string> names;
+  for (auto& c : defs.make(f.context())) names.push_back(c->finish(SimTime::zero(), true).name);
+  EXPECT_EQ(names, (std::vector<std::string>{"commands", "cycles", "serve", "mission", "estimator", "safety", "loop_time", "protocol"}));
+  defs.get<MissionCheckDef>().v0 = -1.0;
+  try {
+    defs.validate("checks");
+    FAIL() << "a negative v0 passed";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.key(), "checks.mission.v0");
+  }
 }
 
 }  // namespace

@@ -55,8 +55,8 @@ checks:
   EXPECT_EQ(s.loop.sensors.gnss.noise, 0.2);
   EXPECT_EQ(s.loop.sensors.gnss.rate.latency, SimTime::ms(100));
   EXPECT_FALSE(s.loop.sensors.enabled.camera);
-  EXPECT_EQ(s.checks.cycles.tolerance, SimTime::us(500));
-  EXPECT_TRUE(s.checks.serve.require_full);
+  EXPECT_EQ(s.checks.get<CycleCheckDef>().tolerance, SimTime::us(500));
+  EXPECT_TRUE(s.checks.get<ServeCheckDef>().require_full);
 }
 
 TEST(Scenario, NamesFileLineAndKeyForAnUnknownKey) {
