@@ -22,9 +22,9 @@ class EstimatorCheck final : public Check {
   }
 
   void observe(const Observation& o) override {
+    const bool booted = o.firmware.state && (*o.firmware.state)[0] >= kStateScan;  // Scan or later
     for (const DecodedFrame& d : o.from_firmware) {
-      if (d.group == fwif::Group::FwState) booted_ = d.values[0] >= kStateScan;  // Scan or later
-      if (d.group != fwif::Group::Pose || !booted_) continue;
+      if (d.group != fwif::Group::Pose || !booted) continue;
       const Eigen::Vector2d est{d.values[0], d.values[1]};
       const double e = (est - o.truth.chassis.pose.position).norm();
       const double h = std::fabs(std::remainder(d.values[2] - o.truth.chassis.pose.heading, 2.0 * kPi));
@@ -65,7 +65,7 @@ class EstimatorCheck final : public Check {
  private:
   EstimatorCheckDef def_;
   CheckResult r_;
-  bool booted_ = false, flagged_ = false;
+  bool flagged_ = false;
   double sum_ = 0.0, max_ = 0.0, heading_max_ = 0.0;
   std::uint64_t n_ = 0;
   SimTime max_at_;
