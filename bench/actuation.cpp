@@ -33,7 +33,7 @@ void applyFirmwareCommands(std::span<const DecodedFrame> frames, SimTime t, plan
         ++view.mech_commands;
         break;
       case fwif::Group::FwState: view.state = v; break;
-      case fwif::Group::Pose: view.pose = v; break;
+      case fwif::Group::PoseEst: view.pose = v; break;
       case fwif::Group::LoopTiming: view.loop_timing = v; break;
       default: ++view.unknown_frames; break;  // a bench→firmware group coming back
     }

@@ -25,7 +25,7 @@ ClosedLoop::ClosedLoop(const ClosedLoopDef& def, const fwif::Catalogue& catalogu
       log_(log),
       step_(def.step) {
   for (std::size_t i = 0; i < def.faults.size(); ++i) def.faults[i].validate("faults[" + std::to_string(i) + "]");
-  catalogue.encode(fwif::Group::Control, {3.0, 0.0}, reset_frame_);  // Command 3 = Reset
+  catalogue.encode(fwif::Group::BenchControl, {3.0, 0.0}, reset_frame_);  // Command 3 = Reset
 }
 
 LoopEnd ClosedLoop::runUntil(SimTime end) {

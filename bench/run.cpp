@@ -187,7 +187,7 @@ RunResult runScenario(const Scenario& s, const RunOptions& opt) {
     if (!stopped) break;
     const StopRecord& stop = loop.lastStop();
     for (const DecodedFrame& d : stop.decoded) {
-      if (d.group == fwif::Group::Pose) estimate = Eigen::Vector2d{d.values[0], d.values[1]};
+      if (d.group == fwif::Group::PoseEst) estimate = Eigen::Vector2d{d.values[0], d.values[1]};
       if (d.group == fwif::Group::FwState) {
         if (d.values[0] != kStateStandby) standby_since = SimTime::max();
         else if (standby_since == SimTime::max()) standby_since = stop.t;

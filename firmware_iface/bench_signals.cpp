@@ -46,7 +46,7 @@ constexpr BenchSignal kLoop[] = {{"loop.last_us", "us", "LastLoopUs"}, {"loop.ma
 
 constexpr GroupInfo kGroups[kGroupCount] = {
     {Group::Sync, "sync", Direction::ToFirmware, "SYNC", kSync},
-    {Group::Control, "control", Direction::ToFirmware, "BENCH_CONTROL", kControl},
+    {Group::BenchControl, "control", Direction::ToFirmware, "BENCH_CONTROL", kControl},
     {Group::Encoders, "encoders", Direction::ToFirmware, "ENCODERS", kEncoders},
     {Group::ImuAccel, "imu_accel", Direction::ToFirmware, "IMU_ACCEL", kImuAccel},
     {Group::ImuGyro, "imu_gyro", Direction::ToFirmware, "IMU_GYRO", kImuGyro},
@@ -61,7 +61,7 @@ constexpr GroupInfo kGroups[kGroupCount] = {
     {Group::MechCmd, "mech_cmd", Direction::FromFirmware, "MECH_CMD", kMechCmd},
     {Group::StepDone, "step_done", Direction::FromFirmware, "STEP_DONE", kStepDone},
     {Group::FwState, "fw_state", Direction::FromFirmware, "FW_STATE", kFwState},
-    {Group::Pose, "pose", Direction::FromFirmware, "POSE_EST", kPose},
+    {Group::PoseEst, "pose", Direction::FromFirmware, "POSE_EST", kPose},
     {Group::LoopTiming, "loop", Direction::FromFirmware, "LOOP_TIMING", kLoop},
 };
 

@@ -14,9 +14,9 @@
 namespace hil::fwif {
 
 enum class Group : std::uint8_t {
-  Sync, Control, Encoders, ImuAccel, ImuGyro, ImuHeading, LaserStart, LaserEnd, GnssFix, GnssStatus,
+  Sync, BenchControl, Encoders, ImuAccel, ImuGyro, ImuHeading, LaserStart, LaserEnd, GnssFix, GnssStatus,
   CameraFrame, CameraDetection,                                       // bench → firmware
-  WheelCmd, MechCmd, StepDone, FwState, Pose, LoopTiming,            // firmware → bench
+  WheelCmd, MechCmd, StepDone, FwState, PoseEst, LoopTiming,         // firmware → bench
 };
 inline constexpr std::size_t kGroupCount = 18;
 inline constexpr std::size_t kMaxGroupSignals = 8;

@@ -21,7 +21,7 @@ class EstimatorCheck final : public Check {
   void observe(const Observation& o) override {
     for (const DecodedFrame& d : o.from_firmware) {
       if (d.group == fwif::Group::FwState) booted_ = d.values[0] >= kStateScan;  // Scan or later
-      if (d.group != fwif::Group::Pose || !booted_) continue;
+      if (d.group != fwif::Group::PoseEst || !booted_) continue;
       const Eigen::Vector2d est{d.values[0], d.values[1]};
       const double e = (est - o.truth.chassis.pose.position).norm();
       const double h = std::fabs(std::remainder(d.values[2] - o.truth.chassis.pose.heading, 2.0 * kPi));

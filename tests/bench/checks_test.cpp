@@ -39,7 +39,7 @@ struct Feed {
       if (t.count() % wheel_period.count() == 0) add(Group::WheelCmd, {20.0, 20.0, 0.0});
       if (t.count() % 20000 == 0) {
         add(Group::MechCmd, {1, 1, 0, 0, 0});
-        add(Group::Pose, {truth.chassis.pose.position.x(), truth.chassis.pose.position.y(), truth.chassis.pose.heading, 0});
+        add(Group::PoseEst, {truth.chassis.pose.position.x(), truth.chassis.pose.position.y(), truth.chassis.pose.heading, 0});
       }
       if (t.count() % 100000 == 0) {
         add(Group::FwState, {4, static_cast<double>(beat++ % 256), 0, 0, 0, 0});
@@ -163,7 +163,7 @@ TEST(Checks, EstimatorFailsAPoseFarFromTheTruth) {
   Feed f;
   auto c = makeEstimatorCheck({});
   f.add(Group::FwState, {2, 0, 0, 0, 0, 0});
-  f.add(Group::Pose, {1.0, 0.0, 0.0, 0.0});
+  f.add(Group::PoseEst, {1.0, 0.0, 0.0, 0.0});
   f.at(*c, SimTime::s(2));
   const CheckResult r = c->finish(SimTime::s(2), false);
   EXPECT_FALSE(r.passed);

@@ -44,7 +44,7 @@ TEST(Catalogue, CountsUnknownIdsAndWrongLengths) {
   f.id = 0x7FF;
   f.len = 8;
   EXPECT_EQ(cat.decode(f, g, v), DecodeStatus::UnknownId);
-  cat.encode(Group::Pose, {1, 2, 0.5, 0.3}, f);
+  cat.encode(Group::PoseEst, {1, 2, 0.5, 0.3}, f);
   f.len = 7;
   EXPECT_EQ(cat.decode(f, g, v), DecodeStatus::WrongLength);
   f.len = 8;
@@ -77,9 +77,9 @@ signals:
 TEST(Catalogue, BindsAUsersOwnDbcThroughASignalMap) {
   const Catalogue cat(parseDbc(kUserDbc, "user.dbc"), parseSignalMap(kUserMap, "user.yaml"));
   EXPECT_TRUE(cat.carries(Group::Encoders));
-  EXPECT_FALSE(cat.carries(Group::Pose));
+  EXPECT_FALSE(cat.carries(Group::PoseEst));
   CanFrame f;
-  EXPECT_FALSE(cat.encode(Group::Pose, {}, f));
+  EXPECT_FALSE(cat.encode(Group::PoseEst, {}, f));
   // The firmware sends 10 rad/s on the left: the bench reads rpm.
   ASSERT_TRUE(parseDbc(kUserDbc).find("MOTOR") != nullptr);
   const Dbc dbc = parseDbc(kUserDbc);
