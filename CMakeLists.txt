@@ -18,6 +18,9 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(CLI11 REQUIRED)
 
 include(cmake/HilModule.cmake)
+# Code generated at build time from robot.dbc (hil_dbc generate), included by module path
+# ("firmware/core/robot_messages.hpp") like the sources.
+set(HIL_GENERATED_DIR ${PROJECT_BINARY_DIR}/generated)
 
 add_subdirectory(common)
 add_subdirectory(plant)

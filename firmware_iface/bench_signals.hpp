@@ -11,6 +11,8 @@
 #include <span>
 #include <string_view>
 
+#include "firmware_iface/direction.hpp"
+
 namespace hil::fwif {
 
 enum class Group : std::uint8_t {
@@ -20,8 +22,6 @@ enum class Group : std::uint8_t {
 };
 inline constexpr std::size_t kGroupCount = 18;
 inline constexpr std::size_t kMaxGroupSignals = 8;
-
-enum class Direction : std::uint8_t { ToFirmware, FromFirmware };
 
 struct BenchSignal {
   std::string_view name;        // "wheel_cmd.left_rpm"

@@ -10,6 +10,7 @@
 #include "firmware_iface/bench_signals.hpp"
 #include "firmware_iface/can_frame.hpp"
 #include "firmware_iface/dbc.hpp"
+#include "firmware_iface/robot_dbc.hpp"
 #include "firmware_iface/signal_codec.hpp"
 #include "firmware_iface/signal_map.hpp"
 
@@ -57,8 +58,5 @@ class Catalogue {
   std::array<std::optional<Bound>, kGroupCount> bound_;
   std::vector<std::pair<std::uint32_t, Group>> by_id_;  // (id | extended flag) → group, sorted
 };
-
-// The text of the built-in robot.dbc.
-std::string_view robotDbcText();
 
 }  // namespace hil::fwif

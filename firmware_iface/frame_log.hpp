@@ -13,8 +13,8 @@
 #include <vector>
 
 #include "common/sim_time.hpp"
-#include "firmware_iface/bench_signals.hpp"
 #include "firmware_iface/can_frame.hpp"
+#include "firmware_iface/direction.hpp"
 
 namespace hil::fwif {
 

@@ -66,6 +66,42 @@ hil_add_test(hil_firmware_iface_tests
   LABELS firmware_iface)
 target_compile_definitions(hil_firmware_iface_tests PRIVATE HIL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# Code `hil_dbc generate` writes for robot.dbc and for a user's DBC (user_ecu.dbc), checked
+# against the bench's codec: C99 (built as C, strictly) and C++ for the user's DBC; the C is also
+# built for the Cortex-M4F (label cross). Generated into the build tree, like the firmware's.
+enable_language(C)
+set(gen ${HIL_GENERATED_DIR}/tests)
+set(robot_dbc ${PROJECT_SOURCE_DIR}/firmware_iface/robot.dbc)
+set(user_dbc ${CMAKE_CURRENT_SOURCE_DIR}/firmware_iface/user_ecu.dbc)
+add_custom_command(OUTPUT ${gen}/robot.h ${gen}/robot.c
+  COMMAND hil_dbc generate ${robot_dbc} --lang c --out ${gen}
+  DEPENDS ${robot_dbc} hil_dbc VERBATIM)
+add_custom_command(OUTPUT ${gen}/user_ecu.h ${gen}/user_ecu.c
+  COMMAND hil_dbc generate ${user_dbc} --lang c --out ${gen}
+  DEPENDS ${user_dbc} hil_dbc VERBATIM)
+add_custom_command(OUTPUT ${gen}/user_ecu_messages.hpp ${gen}/user_ecu_messages.cpp
+  COMMAND hil_dbc generate ${user_dbc} --lang cpp --out ${gen} --namespace user_ecu
+  DEPENDS ${user_dbc} hil_dbc VERBATIM)
+add_library(hil_generated_c STATIC ${gen}/robot.c ${gen}/robot.h ${gen}/user_ecu.c ${gen}/user_ecu.h)
+set_target_properties(hil_generated_c PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+target_compile_options(hil_generated_c PRIVATE
+  -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Wdouble-promotion -ffp-contract=off $<$<BOOL:${HIL_WERROR}>:-Werror>)
+target_include_directories(hil_generated_c PUBLIC ${gen})
+target_link_libraries(hil_generated_c PUBLIC m)
+hil_add_test(hil_codegen_tests
+  SOURCES
+    firmware_iface/codegen_test.cpp
+    firmware_iface/generated_c_test.cpp
+    firmware_iface/generated_cpp_test.cpp
+    ${gen}/user_ecu_messages.cpp
+    ${gen}/user_ecu_messages.hpp
+  DEPS hil_generated_c hil::fwif_dbc
+  LABELS codegen)
+target_compile_definitions(hil_codegen_tests PRIVATE HIL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_test(NAME GeneratedCBuildsForCortexM4WithoutDouble
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/firmware_iface/c_cross_build_check.sh ${gen})
+set_tests_properties(GeneratedCBuildsForCortexM4WithoutDouble PROPERTIES LABELS "codegen;cross" SKIP_RETURN_CODE 77)
+
 hil_add_test(hil_fault_injection_tests
   SOURCES fault_injection/campaign_test.cpp fault_injection/injector_test.cpp
   DEPS hil::fault_injection

@@ -3,7 +3,11 @@
 //   hil_dbc decode LOG [--dbc FILE]   a candump log with every frame's signals decoded
 //   hil_dbc synth --out DIR           sample frames of robot.dbc in every log format, plus their
 //                                     decoded values as JSON lines (for cross-checks with other tools)
-// Exit status: 0 ok, 2 bad input or usage.
+//   hil_dbc generate FILE.dbc --lang cpp|c|bench --out DIR
+//                                     code for the catalogue (firmware_iface/codegen.hpp): C++ or C99
+//                                     pack/parse for firmware, or the bench's group table; files are
+//                                     rewritten only when their text changes (no needless rebuilds)
+// Exit status: 0 ok, 1 a file could not be written, 2 bad input or usage.
 
 #include <cmath>
 #include <cstdio>
@@ -16,9 +20,11 @@
 #include "common/error.hpp"
 #include "common/random.hpp"
 #include "firmware_iface/bus_load.hpp"
-#include "firmware_iface/catalogue.hpp"
+#include "firmware_iface/codegen.hpp"
 #include "firmware_iface/dbc_parser.hpp"
 #include "firmware_iface/frame_log.hpp"
+#include "firmware_iface/robot_dbc.hpp"
+#include "firmware_iface/signal_codec.hpp"
 
 namespace {
 
@@ -132,6 +138,53 @@ int synth(const std::string& dir, int count, std::uint64_t seed) {
   return 0;
 }
 
+struct GenerateArgs {
+  std::string dbc, lang, out, name, ns = "msg", include_prefix, frame_header = "firmware/core/frame.hpp", prefix;
+};
+
+// False (and a message) when the file cannot be written; an unchanged file is left alone.
+bool writeIfChanged(const std::filesystem::path& path, const std::string& text) {
+  if (std::FILE* in = std::fopen(path.c_str(), "rb")) {
+    std::string old;
+    char b[4096];
+    for (std::size_t n; (n = std::fread(b, 1, sizeof b, in)) > 0;) old.append(b, n);
+    std::fclose(in);
+    if (old == text) return true;
+  }
+  std::FILE* f = std::fopen(path.c_str(), "wb");
+  bool ok = f != nullptr && std::fwrite(text.data(), 1, text.size(), f) == text.size();
+  if (f != nullptr) ok = std::fclose(f) == 0 && ok;
+  if (!ok) std::fprintf(stderr, "hil_dbc: %s: cannot write\n", path.c_str());
+  return ok;
+}
+
+std::vector<codegen::GeneratedFile> generated(const GenerateArgs& a, const Dbc& dbc) {
+  if (a.lang == "cpp") {
+    codegen::CppOptions o;
+    o.name = a.name.empty() ? codegen::snakeCase(std::filesystem::path(a.dbc).stem().string()) + "_messages" : a.name;
+    o.ns = a.ns;
+    o.include_prefix = a.include_prefix;
+    o.frame_header = a.frame_header;
+    return codegen::generateCpp(dbc, a.dbc, o);
+  }
+  if (a.lang == "c") {
+    const std::string prefix = a.prefix.empty() ? codegen::snakeCase(std::filesystem::path(a.dbc).stem().string()) : a.prefix;
+    return codegen::generateC(dbc, a.dbc, {prefix, a.name});
+  }
+  codegen::BenchOptions o;
+  if (!a.name.empty()) o.name = a.name;
+  return codegen::generateBench(dbc, a.dbc, o);
+}
+
+int generate(const GenerateArgs& a) {
+  const Dbc dbc = loadDbc(a.dbc);
+  const std::vector<codegen::GeneratedFile> files = generated(a, dbc);
+  std::filesystem::create_directories(a.out);
+  bool ok = true;
+  for (const codegen::GeneratedFile& f : files) ok = writeIfChanged(std::filesystem::path(a.out) / f.name, f.text) && ok;
+  return ok ? 0 : 1;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -149,10 +202,22 @@ int main(int argc, char** argv) {
   s->add_option("--out", out, "output directory")->required();
   s->add_option("--count", count, "frames")->check(CLI::Range(1, 1000000))->capture_default_str();
   s->add_option("--seed", seed, "seed")->capture_default_str();
+  GenerateArgs gen;
+  auto* g = app.add_subcommand("generate", "write C++, C or the bench's tables for a DBC (firmware_iface/codegen.hpp)");
+  g->add_option("file", gen.dbc, "DBC file")->required();
+  g->add_option("--lang", gen.lang, "cpp: C++ for firmware/core-style firmware; c: C99; bench: the bench's group table")
+      ->required()->check(CLI::IsMember({"cpp", "c", "bench"}));
+  g->add_option("--out", gen.out, "output directory")->required();
+  g->add_option("--name", gen.name, "file name without extension (cpp: STEM_messages, c: the prefix, bench: bench_groups)");
+  g->add_option("--namespace", gen.ns, "cpp: namespace of the generated code")->capture_default_str();
+  g->add_option("--include-prefix", gen.include_prefix, "cpp: directory the .cpp names its header by (firmware/core)");
+  g->add_option("--frame-header", gen.frame_header, "cpp: the header defining fw::Frame")->capture_default_str();
+  g->add_option("--prefix", gen.prefix, "c: prefix of every name (default: the DBC file's stem)");
   CLI11_PARSE(app, argc, argv);
   try {
     if (c->parsed()) return check(file);
     if (d->parsed()) return decode(file, dbc);
+    if (g->parsed()) return generate(gen);
     return synth(out, count, seed);
   } catch (const std::exception& e) {  // DbcError, ConfigError, I/O: all bad input here
     std::fprintf(stderr, "hil_dbc: %s\n", e.what());

@@ -1,0 +1,309 @@
+// `hil_dbc generate --lang cpp`: one struct per message with pack() and parse(), for firmware
+// built without heap, exceptions, RTTI or double precision (rules in codegen.hpp).
+#include <string>
+
+#include "firmware_iface/codegen.hpp"
+
+namespace hil::fwif::codegen {
+namespace {
+
+std::string intType(IntType t) { return std::string(t.is_signed ? "std::int" : "std::uint") + std::to_string(t.bits) + "_t"; }
+
+std::string fieldType(const MessageModel& m, const Field& f, bool qualified) {
+  switch (f.kind) {
+    case FieldKind::Bool: return "bool";
+    case FieldKind::Enum: return qualified ? m.camel + "::" + f.camel : f.camel;
+    case FieldKind::Scaled:
+    case FieldKind::Float32: return "float";
+    default: return intType(f.raw_type);
+  }
+}
+
+std::string defaultValue(const Field& f) {
+  switch (f.kind) {
+    case FieldKind::Bool: return " = false";
+    case FieldKind::Enum:
+      for (const EnumValue& v : f.values)
+        if (v.raw == 0) return " = " + f.camel + "::" + v.name;
+      return "{}";
+    case FieldKind::Scaled:
+    case FieldKind::Float32: return " = 0.0f";
+    default: return " = 0";
+  }
+}
+
+class CppWriter {
+ public:
+  CppWriter(const Model& model, const CppOptions& o) : model_(model), o_(o) {}
+  std::string header();
+  std::string source();
+
+ private:
+  void message(const MessageModel& m);
+  void enumeration(const Field& f);
+  void constants(const Field& f);
+  void members(const MessageModel& m);
+  void visitor(const MessageModel& m);
+  void helpers();
+  void pack(const MessageModel& m);
+  void parse(const MessageModel& m);
+  std::string packValue(const Field& f) const;
+  std::string parseValue(const MessageModel& m, const Field& f) const;
+  void line(const std::string& s) { out_ += s + "\n"; }
+
+  const Model& model_;
+  const CppOptions& o_;
+  std::string out_;
+};
+
+void CppWriter::enumeration(const Field& f) {
+  line("  enum class " + f.camel + " : " + intType(f.raw_type) + " {");
+  for (const EnumValue& v : f.values)
+    line("    " + v.name + " = " + intLiteral(v.raw) + "," + (v.description == v.name ? "" : "  // " + commentText(v.description)));
+  line("  };");
+}
+
+void CppWriter::constants(const Field& f) {
+  const Signal& s = *f.signal;
+  const FieldConstants c = constantsOf(f);
+  const std::string k = "  static constexpr ";
+  if (c.factor) line(k + "float k" + f.camel + "Factor = " + floatLiteral(s.factor) + ";");
+  if (c.offset) line(k + "float k" + f.camel + "Offset = " + floatLiteral(s.offset) + ";");
+  if (c.float_range)
+    line(k + "float k" + f.camel + "Min = " + floatLiteral(s.minimum) + ", k" + f.camel + "Max = " +
+         floatLiteral(s.maximum) + ";");
+  if (c.int_range)
+    line(k + intType(f.raw_type) + " k" + f.camel + "Min = " + intLiteral(static_cast<std::int64_t>(s.minimum)) +
+         ", k" + f.camel + "Max = " + intLiteral(static_cast<std::int64_t>(s.maximum)) + ";");
+}
+
+void CppWriter::members(const MessageModel& m) {
+  for (const Field& f : m.fields) {
+    const Signal& s = *f.signal;
+    std::string note = s.unit.empty() ? "" : s.unit + "; ";
+    if (f.kind == FieldKind::Raw) note += "raw steps of k" + f.camel + "Factor; ";
+    if (f.mux >= 0) note += "only when " + m.fields[static_cast<std::size_t>(f.mux)].name + " == " + std::to_string(f.mux_value) + "; ";
+    note += s.name + (s.comment.empty() ? "" : ": " + commentText(s.comment));
+    line("  " + fieldType(m, f, false) + " " + f.name + defaultValue(f) + ";  // " + note);
+  }
+}
+
+void CppWriter::visitor(const MessageModel& m) {
+  line("");
+  line("  // Calls visit(DBC signal name, field) for each signal, in the DBC's order.");
+  line("  template <typename Self, typename Visitor>");
+  line(std::string("  static void forEachSignal(Self& ") + (m.fields.empty() ? "/*m*/" : "m") + ", Visitor&& " +
+       (m.fields.empty() ? "/*visit*/" : "visit") + ") {");
+  for (const Field& f : m.fields) line("    visit(\"" + f.signal->name + "\", m." + f.name + ");");
+  line("  }");
+}
+
+void CppWriter::message(const MessageModel& m) {
+  const Message& msg = *m.message;
+  line("");
+  line("// " + msg.name + ", sent by " + msg.sender + (msg.comment.empty() ? "." : ": " + commentText(msg.comment)));
+  line("struct " + m.camel + " {");
+  for (const Field& f : m.fields)
+    if (f.kind == FieldKind::Enum) enumeration(f);
+  line("  static constexpr std::uint32_t kId = " + hexLiteral(msg.id, msg.extended ? 8 : 3) + ";");
+  line(std::string("  static constexpr bool kExtended = ") + (msg.extended ? "true" : "false") + ";");
+  line("  static constexpr std::uint8_t kLength = " + std::to_string(msg.dlc) + ";");
+  line("  static constexpr std::uint32_t kCycleTimeMs = " + std::to_string(m.cycle_ms) + ";  // 0: not periodic");
+  for (const Field& f : m.fields) constants(f);
+  line("");
+  members(m);
+  visitor(m);
+  line("};");
+  line("Frame pack(const " + m.camel + "& m);");
+  line("bool parse(const Frame& f, " + m.camel + "& m);");
+}
+
+std::string CppWriter::header() {
+  out_.clear();
+  line("#pragma once");
+  line("// Generated by `hil_dbc generate --lang cpp` from " + model_.source + ": do not edit; edit the DBC.");
+  line("// One struct per message: id, length, cycle time, the signals as typed fields in the DBC's");
+  line("// units (rules: firmware_iface/codegen.hpp). pack() rounds to the signal's resolution and");
+  line("// saturates at its range; parse() returns false for another id, frame kind or length.");
+  line("");
+  line("#include <cstdint>");
+  line("");
+  line("#include \"" + o_.frame_header + "\"");
+  line("");
+  line("namespace " + o_.ns + " {");
+  line("");
+  line("using Frame = ::fw::Frame;");
+  line("template <typename... Messages>");
+  line("struct MessageList {};");
+  for (const MessageModel& m : model_.messages) message(m);
+  line("");
+  std::string list;
+  for (const MessageModel& m : model_.messages) list += (list.empty() ? "" : ", ") + m.camel;
+  line("// Every message of " + model_.source + ", in its order.");
+  line("using Messages = MessageList<" + list + ">;");
+  line("");
+  line("}  // namespace " + o_.ns);
+  return out_;
+}
+
+// ---- the source -----------------------------------------------------------------------------
+
+// The generated source's helpers (helperText() picks those some message needs).
+constexpr const char* kMask = R"(constexpr std::uint64_t mask(int length) { return length >= 64 ? ~0ULL : (1ULL << length) - 1; }
+
+// The payload as one 64-bit word: little-endian for Intel signals, big-endian (byte 0 the
+// most significant) for Motorola ones.
+)";
+constexpr const char* kWordLe = R"(std::uint64_t wordLe(const Frame& f) {
+  std::uint64_t w = 0;
+  for (int i = 0; i < 8; ++i) w |= static_cast<std::uint64_t>(f.data[i]) << (8 * i);
+  return w;
+}
+)";
+constexpr const char* kWordBe = R"(std::uint64_t wordBe(const Frame& f) {
+  std::uint64_t w = 0;
+  for (int i = 0; i < 8; ++i) w |= static_cast<std::uint64_t>(f.data[i]) << (56 - 8 * i);
+  return w;
+}
+)";
+constexpr const char* kFrames = R"(Frame frameOf(std::uint32_t id, bool extended, std::uint8_t length, std::uint64_t le, std::uint64_t be) {
+  Frame f;
+  f.id = id;
+  f.extended = extended;
+  f.len = length;
+  for (int i = 0; i < 8; ++i) f.data[i] = static_cast<std::uint8_t>((le >> (8 * i)) | (be >> (56 - 8 * i)));
+  return f;
+}
+bool is(const Frame& f, std::uint32_t id, bool extended, std::uint8_t length) {
+  return f.id == id && f.extended == extended && f.len == length;
+}
+void put(std::uint64_t& word, int shift, int length, std::uint64_t raw) { word |= (raw & mask(length)) << shift; }
+std::uint64_t get(std::uint64_t word, int shift, int length) { return (word >> shift) & mask(length); }
+)";
+constexpr const char* kGetSigned = R"(std::int64_t getSigned(std::uint64_t word, int shift, int length) {
+  const std::uint64_t raw = get(word, shift, length);
+  if (length >= 64) return static_cast<std::int64_t>(raw);
+  const std::uint64_t sign = 1ULL << (length - 1);
+  return static_cast<std::int64_t>(raw ^ sign) - static_cast<std::int64_t>(sign);
+}
+)";
+constexpr const char* kToRaw = R"(// Rounds (value - offset) / factor to the nearest step and saturates at the field's raw range
+// [lo, hi]; NaN gives lo. Single precision: fields of up to 24 bits are exact floats.
+std::int32_t toRaw(float value, float factor, float offset, float lo, float hi) {
+  float raw = std::nearbyint((value - offset) / factor);
+  if (!(raw >= lo)) raw = lo;
+  if (raw > hi) raw = hi;
+  return static_cast<std::int32_t>(raw);
+}
+)";
+constexpr const char* kFloatBits = R"(std::uint32_t floatBits(float v) {
+  std::uint32_t b;
+  std::memcpy(&b, &v, sizeof b);
+  return b;
+}
+float bitsFloat(std::uint64_t raw) {
+  const auto b = static_cast<std::uint32_t>(raw);
+  float v;
+  std::memcpy(&v, &b, sizeof v);
+  return v;
+}
+)";
+
+void CppWriter::helpers() {
+  out_ += helperText(model_, {kMask, kWordLe, kWordBe, kFrames, kGetSigned, kToRaw, kFloatBits});
+}
+
+std::string word(const Field& f) { return f.signal->order == ByteOrder::Motorola ? "be" : "le"; }
+
+std::string at(const Field& f) {
+  return word(f) + ", " + std::to_string(f.shift) + ", " + std::to_string(f.signal->length);
+}
+
+std::string CppWriter::packValue(const Field& f) const {
+  const Signal& s = *f.signal;
+  const std::string v = "m." + f.name;
+  if (f.kind == FieldKind::Scaled)
+    return "static_cast<std::uint64_t>(toRaw(" + v + ", " + floatLiteral(s.factor) + ", " + floatLiteral(s.offset) +
+           ", " + floatLiteral(rawMin(s)) + ", " + floatLiteral(rawMax(s)) + "))";
+  if (f.kind != FieldKind::Float32) return "static_cast<std::uint64_t>(" + v + ")";
+  if (!isScaled(s)) return "floatBits(" + v + ")";
+  return "floatBits((" + v + " - " + floatLiteral(s.offset) + ") / " + floatLiteral(s.factor) + ")";
+}
+
+std::string CppWriter::parseValue(const MessageModel& m, const Field& f) const {
+  const Signal& s = *f.signal;
+  const std::string raw = (s.is_signed ? "getSigned(" : "get(") + at(f) + ")";
+  const std::string scale = " * " + floatLiteral(s.factor) + offsetTerm(s.offset);
+  switch (f.kind) {
+    case FieldKind::Bool: return raw + " != 0";
+    case FieldKind::Scaled:
+      return "static_cast<float>(static_cast<std::" + std::string(s.is_signed ? "int32_t" : "uint32_t") + ">(" + raw + "))" + scale;
+    case FieldKind::Float32: return "bitsFloat(get(" + at(f) + "))" + (isScaled(s) ? scale : "");
+    default: return "static_cast<" + fieldType(m, f, true) + ">(" + raw + ")";
+  }
+}
+
+std::string muxGuard(const Field& f) { return f.mux < 0 ? "" : "if (mux == " + std::to_string(f.mux_value) + ") "; }
+
+void CppWriter::pack(const MessageModel& m) {
+  const std::string t = m.camel;
+  line("");
+  line("Frame pack(const " + t + "& " + (m.fields.empty() ? "/*m*/" : "m") + ") {");
+  line("  std::uint64_t le = 0, be = 0;");
+  for (const Field* f : m.packOrder()) {
+    line("  " + muxGuard(*f) + "put(" + at(*f) + ", " + packValue(*f) + ");");
+    if (f->isMultiplexor() && m.multiplexed()) line("  const std::uint64_t mux = get(" + at(*f) + ");");
+  }
+  line("  return frameOf(" + t + "::kId, " + t + "::kExtended, " + t + "::kLength, le, be);");
+  line("}");
+}
+
+void CppWriter::parse(const MessageModel& m) {
+  const std::string t = m.camel;
+  bool le = false, be = false;
+  for (const Field& f : m.fields) (f.signal->order == ByteOrder::Motorola ? be : le) = true;
+  line("");
+  line("bool parse(const Frame& f, " + t + "& " + (m.fields.empty() ? "/*m*/" : "m") + ") {");
+  line("  if (!is(f, " + t + "::kId, " + t + "::kExtended, " + t + "::kLength)) return false;");
+  if (le) line("  const std::uint64_t le = wordLe(f);");
+  if (be) line("  const std::uint64_t be = wordBe(f);");
+  for (const Field* f : m.packOrder()) {
+    line("  " + muxGuard(*f) + "m." + f->name + " = " + parseValue(m, *f) + ";");
+    if (f->isMultiplexor() && m.multiplexed()) line("  const std::uint64_t mux = get(" + at(*f) + ");");
+  }
+  line("  return true;");
+  line("}");
+}
+
+std::string CppWriter::source() {
+  out_.clear();
+  line("// Generated by `hil_dbc generate --lang cpp` from " + model_.source + ": do not edit; edit the DBC.");
+  line("#include \"" + (o_.include_prefix.empty() ? "" : o_.include_prefix + "/") + o_.name + ".hpp\"");
+  line("");
+  if (usage(model_).scaled) line("#include <cmath>");
+  if (usage(model_).float32) line("#include <cstring>");
+  line("");
+  line("namespace " + o_.ns + " {");
+  line("namespace {");
+  line("");
+  helpers();
+  line("");
+  line("}  // namespace");
+  for (const MessageModel& m : model_.messages) {
+    pack(m);
+    parse(m);
+  }
+  line("");
+  line("}  // namespace " + o_.ns);
+  return out_;
+}
+
+}  // namespace
+
+std::vector<GeneratedFile> generateCpp(const Dbc& dbc, const std::string& source, const CppOptions& options) {
+  const Model model = buildModel(dbc, source);
+  CppWriter w(model, options);
+  return {{options.name + ".hpp", w.header()}, {options.name + ".cpp", w.source()}};
+}
+
+}  // namespace hil::fwif::codegen
