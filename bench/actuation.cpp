@@ -8,7 +8,7 @@ void keepReport(const DecodedFrame& d, SimTime t, FirmwareState& state) {
       if (!state.state || (*state.state)[0] != d.values[0]) state.state_since = t;
       state.state = d.values;
       break;
-    case fwif::Group::Pose: state.pose = d.values; break;
+    case fwif::Group::PoseEst: state.pose = d.values; break;
     case fwif::Group::LoopTiming: state.loop_timing = d.values; break;
     default: break;
   }
@@ -45,7 +45,7 @@ void applyFirmwareCommands(std::span<const DecodedFrame> frames, SimTime t, plan
         plant.commandMechanisms(at.mechanisms({v[0] != 0.0, v[1] != 0.0, v[2] != 0.0, v[3] != 0.0}));
         ++state.mech_commands;
         break;
-      case fwif::Group::FwState: case fwif::Group::Pose: case fwif::Group::LoopTiming: break;  // reports: decodeFirmwareFrames
+      case fwif::Group::FwState: case fwif::Group::PoseEst: case fwif::Group::LoopTiming: break;  // reports: decodeFirmwareFrames
       default: ++state.unknown_frames; break;  // a bench→firmware group coming back
     }
   }

@@ -9,7 +9,7 @@ namespace {
 // BENCH_CONTROL Reset, what a firmware-reset fault sends.
 fwif::CanFrame resetFrame(const fwif::Catalogue& catalogue) {
   fwif::CanFrame f;
-  catalogue.encode(fwif::Group::Control, {3.0, 0.0}, f);  // Command 3 = Reset
+  catalogue.encode(fwif::Group::BenchControl, {3.0, 0.0}, f);  // Command 3 = Reset
   return f;
 }
 
