@@ -24,9 +24,18 @@ hil_add_module(fwif_dbc
     ${CMAKE_CURRENT_BINARY_DIR}/robot_dbc.cpp
   PUBLIC_DEPS hil::common)
 
+# The bench's group table and typed views, generated from robot.dbc at build time (build tree
+# only, never committed); an edit of robot.dbc or of the generator regenerates them.
+set(gen ${HIL_GENERATED_DIR}/firmware_iface)
+add_custom_command(
+  OUTPUT ${gen}/bench_groups.hpp ${gen}/bench_groups_views.hpp ${gen}/bench_groups.cpp
+  COMMAND hil_dbc generate ${CMAKE_CURRENT_SOURCE_DIR}/robot.dbc --lang bench --out ${gen}
+  DEPENDS robot.dbc hil_dbc
+  COMMENT "Generating the bench's signal groups from robot.dbc"
+  VERBATIM)
+
 hil_add_module(firmware_iface
   SOURCES
-    bench_signals.cpp
     catalogue.cpp
     inproc_transport.cpp
     kernel_frame.cpp
@@ -40,5 +49,9 @@ hil_add_module(firmware_iface
     transport.cpp
     unix_transport.cpp
     signal_map.cpp
+    ${gen}/bench_groups.cpp
+    ${gen}/bench_groups.hpp
+    ${gen}/bench_groups_views.hpp
   PUBLIC_DEPS hil::fwif_dbc hil::common
   PRIVATE_DEPS yaml-cpp)
+target_include_directories(hil_firmware_iface PUBLIC ${HIL_GENERATED_DIR})

@@ -3,6 +3,8 @@
 // grouped as the bench produces and consumes them (one group = one DBC message), each with its
 // canonical unit and its place in hilbench's own catalogue, robot.dbc. A firmware with its own
 // catalogue binds these names to its messages through a signal map (signal_map.hpp).
+// The groups and their table are generated from robot.dbc at build time (`hil_dbc generate
+// --lang bench`: bench_groups.hpp, bench_groups.cpp); typed views are in bench_groups_views.hpp.
 
 #include <array>
 #include <cstddef>
@@ -11,17 +13,10 @@
 #include <span>
 #include <string_view>
 
+#include "firmware_iface/bench_groups.hpp"
 #include "firmware_iface/direction.hpp"
 
 namespace hil::fwif {
-
-enum class Group : std::uint8_t {
-  Sync, BenchControl, Encoders, ImuAccel, ImuGyro, ImuHeading, LaserStart, LaserEnd, GnssFix, GnssStatus,
-  CameraFrame, CameraDetection,                                       // bench → firmware
-  WheelCmd, MechCmd, StepDone, FwState, PoseEst, LoopTiming,         // firmware → bench
-};
-inline constexpr std::size_t kGroupCount = 18;
-inline constexpr std::size_t kMaxGroupSignals = 8;
 
 struct BenchSignal {
   std::string_view name;        // "wheel_cmd.left_rpm"
@@ -37,9 +32,16 @@ struct GroupInfo {
   std::span<const BenchSignal> signals;
 };
 
+// Every group, in Group's order (the generated table).
 std::span<const GroupInfo> groups();
-const GroupInfo& info(Group g);
-std::optional<Group> groupNamed(std::string_view name);
+
+inline const GroupInfo& info(Group g) { return groups()[static_cast<std::size_t>(g)]; }
+
+inline std::optional<Group> groupNamed(std::string_view name) {
+  for (const GroupInfo& g : groups())
+    if (g.name == name) return g.group;
+  return std::nullopt;
+}
 
 // Values of one group, in the order of GroupInfo::signals.
 using GroupValues = std::array<double, kMaxGroupSignals>;

@@ -54,6 +54,7 @@ target_include_directories(hil_sensors_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
 
 hil_add_test(hil_firmware_iface_tests
   SOURCES
+    firmware_iface/bench_views_test.cpp
     firmware_iface/bus_load_test.cpp
     firmware_iface/catalogue_test.cpp
     firmware_iface/dbc_parser_test.cpp
@@ -116,7 +117,7 @@ target_compile_definitions(hil_campaign_tests PRIVATE HILBENCH="$<TARGET_FILE:hi
 add_dependencies(hil_campaign_tests hilbench)
 
 add_test(NAME ArchitectureDependenciesPointOneWay
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/architecture_check.sh ${PROJECT_SOURCE_DIR})
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/architecture_check.sh ${PROJECT_SOURCE_DIR} ${HIL_GENERATED_DIR})
 set_tests_properties(ArchitectureDependenciesPointOneWay PROPERTIES LABELS architecture)
 
 # Real tools, not this project's code, read what the bench writes (label: external).

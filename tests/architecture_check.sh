@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # Fails when an include points against DESIGN.md's dependency direction:
 # bench -> {fault_injection, plant, firmware_iface} -> common, and firmware/core -> nothing.
+# GENERATED_DIR (optional): the code the build generated from robot.dbc, held to the same rules.
 set -u
 root=${1:-.}
+generated=${2:-}
 cd "$root" || exit 2
 status=0
 forbid() {  # forbid MODULE_DIR PATTERN...
@@ -19,5 +21,9 @@ forbid plant firmware_iface fault_injection bench firmware
 forbid firmware_iface plant fault_injection bench firmware
 forbid fault_injection bench firmware
 forbid firmware/core common plant firmware_iface fault_injection bench
+if [ -n "$generated" ]; then
+  forbid "$generated/firmware_iface" plant fault_injection bench firmware
+  forbid "$generated/firmware/core" common plant firmware_iface fault_injection bench
+fi
 [ $status -eq 0 ] && echo "architecture: includes point one way"
 exit $status

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "firmware_iface/dbc_parser.hpp"
+#include "firmware_iface/robot_dbc.hpp"
 
 namespace hil::fwif::codegen {
 namespace {
@@ -173,6 +174,15 @@ TEST(CodegenBench, RejectsBenchNamesThatAreNotSnakeCaseOrTaken) {
   EXPECT_EQ(errorFor("BA_ \"HilGroup\" BO_ 2 \"a\";\n"), "bench.dbc:4:1: message B: group name a is also that of message A");
   EXPECT_EQ(errorFor("BA_ \"HilSignal\" SG_ 2 Z \"y\";\n"),
             "bench.dbc:6:1: signal B.Z: bench signal b.y is already another signal of the group");
+}
+
+TEST(CodegenBench, TheBuiltInTableKeepsTheBenchsVocabulary) {
+  const Dbc dbc = parseDbc(robotDbcText(), "robot.dbc");
+  const std::string table = generateBench(dbc, "robot.dbc", {}).at(2).text;
+  // Where robot.dbc's own names differ from the bench's, its Hil attributes keep the bench's.
+  expectLines(table, {"{\"control.command\", \"\", \"Command\"},", "{\"wheel_cmd.left_rpm\", \"rpm\", \"LeftTargetRpm\"},",
+                      "{\"fw_state.balls_stored\", \"\", \"BallsStored\"},",  // the DBC's unit is "balls"
+                      "{Group::PoseEst, \"pose\", Direction::FromFirmware, \"POSE_EST\", kPoseEstSignals},"});
 }
 
 }  // namespace
