@@ -83,13 +83,7 @@ struct ReplayHal final : fw::Hal {
   std::uint32_t cyclesPerMicrosecond() override { return 1000; }
 };
 
-fw::Frame sync(std::uint64_t t) {
-  fw::Frame f;
-  f.id = fw::kSyncId;
-  f.len = 5;
-  fw::writeLe(f, 0, 40, t);
-  return f;
-}
+fw::Frame sync(std::uint64_t t) { return fw::msg::pack(fw::msg::Sync{.time_us = t}); }
 
 void BM_FirmwareMissionReplay(benchmark::State& state) {
   const std::vector<Stop>& stops = mission();

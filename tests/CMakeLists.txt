@@ -168,11 +168,11 @@ add_dependencies(hil_bench_tests hil_fw_host hil_scripted_firmware)
 
 hil_add_test(hil_firmware_crosscheck_tests
   SOURCES firmware/messages_test.cpp firmware/config_test.cpp firmware/stereo_locator_test.cpp firmware/local_frame_test.cpp
-  DEPS hil::firmware_core hil::firmware_iface hil::sensors
+  DEPS hil::firmware_core hil::firmware_iface hil::firmware_link hil::sensors
   LABELS firmware)
 
 add_test(NAME FirmwareCoreBuildsForCortexM4WithoutHeapExceptionsOrDouble
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/firmware/cross_build_check.sh ${PROJECT_SOURCE_DIR})
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/firmware/cross_build_check.sh ${PROJECT_SOURCE_DIR} ${HIL_GENERATED_DIR})
 set_tests_properties(FirmwareCoreBuildsForCortexM4WithoutHeapExceptionsOrDouble PROPERTIES LABELS "firmware;cross" SKIP_RETURN_CODE 77)
 
 add_test(NAME HilbenchCommandLineReportsAndExitStatuses

@@ -27,7 +27,7 @@ void Firmware::handle(const Frame& f, std::uint64_t now_us) {
   ++counters_.frames;
   bool ok = true;
   switch (f.id) {
-    case msg::kBenchControlId: {
+    case msg::BenchControl::kId: {
       msg::BenchControl m;
       if ((ok = msg::parse(f, m))) {
         if (m.command == msg::Command::Reset) reset_requested_ = true;
@@ -35,52 +35,52 @@ void Firmware::handle(const Frame& f, std::uint64_t now_us) {
       }
       break;
     }
-    case msg::kEncodersId: {
+    case msg::Encoders::kId: {
       msg::Encoders m;
-      if ((ok = msg::parse(f, m))) estimator_.onEncoders(m.left, m.right, now_us);
+      if ((ok = msg::parse(f, m))) estimator_.onEncoders(m.left_count, m.right_count, now_us);
       break;
     }
-    case msg::kImuAccelId: {
-      msg::ImuVector m;
-      if ((ok = msg::parseAccel(f, m))) estimator_.onAccel(m.x, m.y);
+    case msg::ImuAccel::kId: {
+      msg::ImuAccel m;
+      if ((ok = msg::parse(f, m))) estimator_.onAccel(m.accel_x, m.accel_y);
       break;
     }
-    case msg::kImuGyroId: {
-      msg::ImuVector m;
-      if ((ok = msg::parseGyro(f, m))) estimator_.onGyro(m.z, now_us);
+    case msg::ImuGyro::kId: {
+      msg::ImuGyro m;
+      if ((ok = msg::parse(f, m))) estimator_.onGyro(m.gyro_z, now_us);
       break;
     }
-    case msg::kImuHeadingId: {
+    case msg::ImuHeading::kId: {
       msg::ImuHeading m;
       if ((ok = msg::parse(f, m))) estimator_.onMagnetic(m.heading);
       break;
     }
-    case msg::kLaserStartId:
-    case msg::kLaserEndId: {
-      msg::Laser m;
-      if ((ok = msg::parse(f, f.id, m))) {
-        const bool valid = m.status == msg::RangeStatus::Valid;
-        if (f.id == msg::kLaserStartId) track_.onStartRange(m.range, valid, now_us);
-        else track_.onEndRange(m.range, valid, now_us);
-      }
+    case msg::LaserStart::kId: {
+      msg::LaserStart m;
+      if ((ok = msg::parse(f, m))) track_.onStartRange(m.range, m.status == msg::LaserStart::Status::Valid, now_us);
       break;
     }
-    case msg::kGnssStatusId: {
+    case msg::LaserEnd::kId: {
+      msg::LaserEnd m;
+      if ((ok = msg::parse(f, m))) track_.onEndRange(m.range, m.status == msg::LaserEnd::Status::Valid, now_us);
+      break;
+    }
+    case msg::GnssStatus::kId: {
       msg::GnssStatus m;
       if ((ok = msg::parse(f, m))) fix_quality_ = m.quality;
       break;
     }
-    case msg::kGnssFixId: {
-      msg::GnssFix m;
-      if ((ok = msg::parse(f, m)) && fix_quality_ != msg::FixQuality::NoFix) estimator_.onFix(m.lat_e7, m.lon_e7);
+    case msg::GnssFix::kId: {
+      msg::GnssFix m;  // latitude and longitude in 1e-7 degree steps
+      if ((ok = msg::parse(f, m)) && fix_quality_ != msg::FixQuality::NoFix) estimator_.onFix(m.latitude_raw, m.longitude_raw);
       break;
     }
-    case msg::kCameraFrameId: {
+    case msg::CameraFrame::kId: {
       msg::CameraFrame m;
       if ((ok = msg::parse(f, m))) onCameraFrame(m, now_us);
       break;
     }
-    case msg::kCameraDetectionId: {
+    case msg::CameraDetection::kId: {
       msg::CameraDetection m;
       if ((ok = msg::parse(f, m))) onDetection(m, now_us);
       break;
@@ -100,7 +100,7 @@ void Firmware::onCameraFrame(const msg::CameraFrame& m, std::uint64_t now_us) {
   camera_frame_ = m;
   detections_seen_ = 0;
   // Exposure times are the bench's clock modulo 2^40; in lockstep that is this clock.
-  camera_pose_ = poseAt(m.exposure_us);
+  camera_pose_ = poseAt(m.exposure_time_us);
   map_.beginFrame();
   in_camera_frame_ = true;
   if (m.count == 0) endCameraFrame(now_us);
@@ -192,10 +192,10 @@ void Firmware::cycle(std::uint64_t now_us) {
   const std::uint32_t counts = hal_.cycles() - start;
   busy_counts_ += counts;
   const std::uint32_t us = counts / hal_.cyclesPerMicrosecond();
-  timing_.last_us = saturate16(us);
-  if (timing_.last_us > timing_.max_us) timing_.max_us = timing_.last_us;
+  timing_.last_loop_us = saturate16(us);
+  if (timing_.last_loop_us > timing_.max_loop_us) timing_.max_loop_us = timing_.last_loop_us;
   if (us > kCycleUs && timing_.overruns < 0xFFFF) ++timing_.overruns;
-  timing_.cycles = static_cast<std::uint16_t>(cycles_run_);
+  timing_.cycle_count = static_cast<std::uint16_t>(cycles_run_);
 }
 
 void Firmware::send(const Frame& f) {
@@ -205,13 +205,20 @@ void Firmware::send(const Frame& f) {
 void Firmware::sendOutputs(const MissionOutputs& out) {
   motion_ = limitRate(out.motion, motion_, static_cast<float>(kCycleUs) * 1e-6f, c_.drive);
   const WheelRpm w = wheelRpm(motion_, c_.drive);
-  send(msg::pack(msg::WheelCmd{w.left, w.right, wheel_counter_++}));
+  send(msg::pack(msg::WheelCmd{.left_target_rpm = w.left, .right_target_rpm = w.right, .counter = wheel_counter_++}));
   const std::uint32_t slot = cycles_run_ % 20;
   if (slot % 4 == 1) {
-    send(msg::pack(msg::MechCmd{out.brush, out.turntable, out.feed, out.serve_wheel, mech_counter_++}));
+    send(msg::pack(msg::MechCmd{.brush = out.brush,
+                                .turntable = out.turntable,
+                                .feed = out.feed,
+                                .serve_wheel = out.serve_wheel,
+                                .counter = mech_counter_++}));
   }
   if (slot % 4 == 2) {
-    send(msg::pack(msg::PoseEst{estimator_.position().x, estimator_.position().y, estimator_.yaw(), estimator_.speed()}));
+    send(msg::pack(msg::PoseEst{.x = estimator_.position().x,
+                                .y = estimator_.position().y,
+                                .heading = estimator_.yaw(),
+                                .speed = estimator_.speed()}));
   }
   if (slot == 3) {
     msg::FwState s;

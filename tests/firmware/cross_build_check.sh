@@ -2,9 +2,11 @@
 # Builds firmware/core for the STM32F407's Cortex-M4F (hard float, single-precision FPU) with
 # -Werror and checks what the objects need from outside: no heap (malloc/new), no exceptions or
 # RTTI machinery, no double-precision arithmetic (software-emulated on this FPU); and that the
-# firmware object fits the chip's RAM. Exit 77 (skip) without the cross compiler.
+# firmware object fits the chip's RAM. GENERATED_DIR holds the message code generated from
+# robot.dbc at build time (firmware/core/robot_messages.*). Exit 77 (skip) without the cross compiler.
 set -u
-root=${1:?usage: cross_build_check.sh REPO_ROOT}
+root=${1:?usage: cross_build_check.sh REPO_ROOT GENERATED_DIR}
+gen=${2:?usage: cross_build_check.sh REPO_ROOT GENERATED_DIR}
 cxx=${HIL_ARM_CXX:-arm-none-eabi-g++}
 if ! command -v "$cxx" >/dev/null 2>&1; then
   echo "SKIP: $cxx not found (Debian: apt-get install gcc-arm-none-eabi libstdc++-arm-none-eabi-newlib)"
@@ -13,9 +15,9 @@ fi
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 flags=(-std=c++20 -O2 -mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16 -fno-exceptions -fno-rtti
-       -ffp-contract=off -Wall -Wextra -Wconversion -Wshadow -Wdouble-promotion -Werror -I"$root")
+       -ffp-contract=off -Wall -Wextra -Wconversion -Wshadow -Wdouble-promotion -Werror -I"$root" -I"$gen")
 status=0
-for src in "$root"/firmware/core/*.cpp; do
+for src in "$root"/firmware/core/*.cpp "$gen"/firmware/core/*.cpp; do
   "$cxx" "${flags[@]}" -c "$src" -o "$out/$(basename "$src").o" || { echo "FAIL: $src does not build"; status=1; }
 done
 [ $status -eq 0 ] || exit 1

@@ -33,13 +33,7 @@ struct QueueHal final : Hal {
   std::uint32_t cyclesPerMicrosecond() override { return 1000; }
 };
 
-Frame sync(std::uint64_t t) {
-  Frame f;
-  f.id = kSyncId;
-  f.len = 5;
-  writeLe(f, 0, 40, t);
-  return f;
-}
+Frame sync(std::uint64_t t) { return msg::pack(msg::Sync{.time_us = t}); }
 
 TEST(Firmware, SendsEachReportAtItsCatalogueCycleTime) {
   QueueHal hal;
@@ -53,17 +47,17 @@ TEST(Firmware, SendsEachReportAtItsCatalogueCycleTime) {
   std::uint32_t steps = 0;
   for (const Frame& f : hal.tx) {
     ++count[f.id];
-    if (f.id == kStepDoneId) {
+    if (msg::StepDone done; msg::parse(f, done)) {
       ++steps;
-      EXPECT_EQ(readLe(f, 40, 24), 5000u);  // wake again in one cycle
+      EXPECT_EQ(done.next_wakeup_us, 5000u);  // wake again in one cycle
     }
   }
   EXPECT_EQ(steps, 200u);
-  EXPECT_EQ(count[msg::kWheelCmdId], 200);    // 5 ms
-  EXPECT_EQ(count[msg::kMechCmdId], 50);      // 20 ms
-  EXPECT_EQ(count[msg::kPoseEstId], 50);      // 20 ms
-  EXPECT_EQ(count[msg::kFwStateId], 10);      // 100 ms
-  EXPECT_EQ(count[msg::kLoopTimingId], 10);   // 100 ms
+  EXPECT_EQ(count[msg::WheelCmd::kId], 200);    // 5 ms
+  EXPECT_EQ(count[msg::MechCmd::kId], 50);      // 20 ms
+  EXPECT_EQ(count[msg::PoseEst::kId], 50);      // 20 ms
+  EXPECT_EQ(count[msg::FwState::kId], 10);      // 100 ms
+  EXPECT_EQ(count[msg::LoopTiming::kId], 10);   // 100 ms
   EXPECT_EQ(fw.cyclesRun(), 200u);
 }
 
@@ -76,8 +70,8 @@ TEST(Firmware, WheelCommandsStayWithinTheDriveAccelerationLimits) {
   const float k = 2.0f * 3.14159265f * config.drive.wheel_radius / 60.0f;  // rpm → m/s
   for (std::uint64_t t = 0; t < 4000000; t += 5000) {  // boot, then the scan turn starts
     if (t % 100000 == 0) {
-      hal.rx.push_back(msg::pack(msg::GnssFix{config.nav.origin_lat_e7, config.nav.origin_lon_e7}));
-      hal.rx.push_back(msg::pack(msg::ImuHeading{0.0f, 0}));
+      hal.rx.push_back(msg::pack(msg::GnssFix{.latitude_raw = config.nav.origin_lat_e7, .longitude_raw = config.nav.origin_lon_e7}));
+      hal.rx.push_back(msg::pack(msg::ImuHeading{.heading = 0.0f}));
     }
     hal.rx.push_back(sync(t));
     hal.tx.clear();
@@ -85,7 +79,7 @@ TEST(Firmware, WheelCommandsStayWithinTheDriveAccelerationLimits) {
     for (const Frame& f : hal.tx) {
       msg::WheelCmd w;
       if (!msg::parse(f, w)) continue;
-      const float omega = (w.right_rpm - w.left_rpm) * k / config.drive.track_width;
+      const float omega = (w.right_target_rpm - w.left_target_rpm) * k / config.drive.track_width;
       EXPECT_LE(std::fabs(omega - last_omega), config.drive.max_yaw_accel * 0.005f + 0.004f) << "at " << t << " us";
       peak_omega = std::fmax(peak_omega, std::fabs(omega));
       last_omega = omega;
@@ -112,9 +106,9 @@ TEST(Firmware, HeartbeatCountsAndLoopTimingReportsTheMeasuredCycle) {
   }
   ASSERT_EQ(beats.size(), 5u);
   for (std::size_t i = 0; i < beats.size(); ++i) EXPECT_EQ(beats[i], static_cast<int>(i));
-  EXPECT_EQ(timing.last_us, 1);  // two counter reads 1.5 µs apart, truncated
+  EXPECT_EQ(timing.last_loop_us, 1);  // two counter reads 1.5 µs apart, truncated
   EXPECT_EQ(timing.overruns, 0);
-  EXPECT_GT(timing.cycles, 0);
+  EXPECT_GT(timing.cycle_count, 0);
 }
 
 TEST(Firmware, HandlesInputsSentBeforeASyncAsArrivedAtItsTime) {
@@ -125,7 +119,7 @@ TEST(Firmware, HandlesInputsSentBeforeASyncAsArrivedAtItsTime) {
   const float metres_per_count = 2.0f * 3.14159265f * 0.05f / 1320.0f;
   for (int k = 0; k < 400; ++k) {
     const std::uint64_t t = static_cast<std::uint64_t>(k) * 5000;
-    hal.rx.push_back(msg::pack(msg::Encoders{10 * k, 10 * k}));
+    hal.rx.push_back(msg::pack(msg::Encoders{.left_count = 10 * k, .right_count = 10 * k}));
     hal.rx.push_back(sync(t));
     loop.poll(fw);
   }
@@ -139,7 +133,7 @@ TEST(Firmware, CountsFramesItCannotUseWithoutStopping) {
   Frame unknown;
   unknown.id = 0x5A5;
   unknown.len = 8;
-  Frame short_encoders = msg::pack(msg::Encoders{1, 2});
+  Frame short_encoders = msg::pack(msg::Encoders{.left_count = 1, .right_count = 2});
   short_encoders.len = 3;
   msg::CameraDetection orphan;  // a detection without its CAMERA_FRAME
   hal.rx.push_back(unknown);
@@ -154,7 +148,7 @@ TEST(Firmware, CountsFramesItCannotUseWithoutStopping) {
 TEST(Firmware, AsksForAResetOnTheBenchsCommand) {
   QueueHal hal;
   Firmware fw(RobotConfig{}, hal);
-  fw.handle(msg::pack(msg::BenchControl{msg::Command::Reset, msg::Mode::Lockstep}), 0);
+  fw.handle(msg::pack(msg::BenchControl{.command = msg::Command::Reset, .mode = msg::BenchControl::Mode::Lockstep}), 0);
   EXPECT_TRUE(fw.resetRequested());
 }
 
