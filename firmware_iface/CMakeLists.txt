@@ -14,6 +14,9 @@ hil_add_module(firmware_iface
     dbc.cpp
     dbc_lexer.cpp
     dbc_parser.cpp
+    dbc_parser_checks.cpp
+    dbc_parser_sections.cpp
+    dbc_writer.cpp
     frame_log.cpp
     inproc_transport.cpp
     kernel_frame.cpp

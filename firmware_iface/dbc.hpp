@@ -1,7 +1,9 @@
 #pragma once
 // A CAN database (DBC) in memory: messages, signals (either byte order, signed or unsigned,
-// scaled, ranged, multiplexed, integer or IEEE float), value tables, comments and attributes.
-// Load one with parseDbc() (dbc_parser.hpp); pack and unpack frames with SignalCodec.
+// scaled, ranged, multiplexed — simple or extended (SG_MUL_VAL_) —, integer or IEEE float), value
+// tables, comments, attributes, and the warnings the reader raised about what it tolerated.
+// Load one with parseDbc() (dbc_parser.hpp); pack and unpack frames with SignalCodec; write one
+// back with writeDbc() (dbc_writer.hpp).
 
 #include <cstdint>
 #include <map>
@@ -17,6 +19,12 @@ enum class ValueType : std::uint8_t { Integer, Float32, Float64 };  // SIG_VALTY
 
 using AttributeValue = std::variant<std::int64_t, double, std::string>;
 
+// A range of a multiplexor's raw value that selects a signal (SG_MUL_VAL_ "lo-hi"), inclusive.
+struct MuxRange {
+  std::int64_t lo = 0, hi = 0;
+  bool operator==(const MuxRange&) const = default;
+};
+
 struct Signal {
   std::string name;
   int start_bit = 0;  // Intel: least significant bit; Motorola: most significant (DBC numbering)
@@ -30,12 +38,18 @@ struct Signal {
   double maximum = 0.0;
   std::string unit;
   std::vector<std::string> receivers;
-  bool is_multiplexor = false;            // "M"
+  bool is_multiplexor = false;            // "M", or "m<N>M" (a multiplexed multiplexor)
   std::optional<std::int64_t> mux_value;  // "m<N>": present only when the multiplexor equals N
+  // Extended multiplexing (SG_MUL_VAL_): the multiplexor that selects this signal and the raw
+  // values that do. Empty: the message's "M" selects it, at mux_value only.
+  std::string mux_switch;
+  std::vector<MuxRange> mux_ranges;
   std::map<std::int64_t, std::string> values;  // VAL_ descriptions
   std::string comment;
   std::map<std::string, AttributeValue> attributes;
   int line = 0;  // where it was defined, for error messages
+
+  bool operator==(const Signal&) const = default;
 };
 
 struct Message {
@@ -49,8 +63,9 @@ struct Message {
   std::map<std::string, AttributeValue> attributes;
   int line = 0;
 
+  bool operator==(const Message&) const = default;
   int signalIndex(const std::string& name) const;  // -1 when absent
-  const Signal* multiplexor() const;
+  const Signal* multiplexor() const;  // the top-level "M" signal, nullptr when none
 };
 
 struct AttributeDef {
@@ -62,9 +77,21 @@ struct AttributeDef {
   double minimum = 0.0, maximum = 0.0;
   std::vector<std::string> enum_values;
   std::optional<AttributeValue> default_value;
+
+  bool operator==(const AttributeDef&) const = default;
+};
+
+// An irregularity the reader tolerated (docs/dbc.md lists each by its `tolerance` name).
+struct DbcWarning {
+  int line = 0, column = 0;  // 1-based, in the file read
+  std::string tolerance;     // e.g. "node-list-continued"
+  std::string reason;        // what was found and which reading was taken
+
+  bool operator==(const DbcWarning&) const = default;
 };
 
 struct Dbc {
+  std::string file;  // the name it was read under, for messages
   std::string version;
   std::vector<std::string> nodes;
   std::vector<Message> messages;
@@ -73,6 +100,9 @@ struct Dbc {
   std::map<std::string, AttributeValue> attributes;  // network attributes
   std::map<std::string, std::string> node_comments;
   std::string comment;
+  std::vector<DbcWarning> warnings;  // in file order; empty for a regular file
+
+  bool operator==(const Dbc&) const = default;
 
   const Message* find(std::uint32_t id, bool extended) const;
   const Message* find(const std::string& name) const;

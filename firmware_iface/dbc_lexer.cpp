@@ -66,6 +66,10 @@ Token DbcLexer::scan() {
       t.text += at(pos_), advance();
       while (std::isxdigit(static_cast<unsigned char>(at(pos_)))) t.text += at(pos_), advance();
     }
+    if (identChar(at(pos_)) && digit(c)) {  // a name that starts with a digit ("2ndGear"): the parser decides
+      t.kind = Token::Kind::Ident;
+      while (identChar(at(pos_))) t.text += at(pos_), advance();
+    }
   } else if (c == '"') {
     t.kind = Token::Kind::String;
     advance();

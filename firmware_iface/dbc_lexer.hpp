@@ -1,5 +1,6 @@
 #pragma once
-// Tokens of a DBC file, with their line and column (1-based). Internal to the DBC parser.
+// Tokens of a DBC file, with their line and column (1-based). Internal to the DBC parser. A word
+// that starts with a digit and goes on with letters ("2ndGear") is an identifier.
 
 #include <string>
 #include <string_view>

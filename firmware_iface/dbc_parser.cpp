@@ -1,25 +1,31 @@
+// DBC reader, part 1: tokens, statement dispatch, nodes, messages and signals, entry points.
+// Comments, attributes and value tables are in dbc_parser_sections.cpp, whole-file checks in
+// dbc_parser_checks.cpp.
 #include "firmware_iface/dbc_parser.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <fstream>
 #include <set>
 #include <sstream>
 
-#include "firmware_iface/dbc_lexer.hpp"
+#include "firmware_iface/dbc_parser_impl.hpp"
 
 namespace hil::fwif {
-
-using detail::DbcLexer;
-using detail::Token;
 
 DbcError::DbcError(const std::string& file, int line, int column, const std::string& reason)
     : std::runtime_error(file + ":" + std::to_string(line) + ":" + std::to_string(column) + ": " + reason),
       file_(file), line_(line), column_(column), reason_(reason) {}
 
-namespace {
+std::string describe(const Dbc& dbc, const DbcWarning& w) {
+  return dbc.file + ":" + std::to_string(w.line) + ":" + std::to_string(w.column) + ": " + w.reason + " [" +
+         w.tolerance + "]";
+}
 
-constexpr std::uint32_t kExtendedFlag = 0x80000000u;
+namespace detail {
+namespace {
 
 // Statements the model does not hold; read up to their ';' and dropped.
 const std::set<std::string, std::less<>> kSkipped = {
@@ -27,78 +33,84 @@ const std::set<std::string, std::less<>> kSkipped = {
     "BA_DEF_REL_", "BA_REL_", "BA_DEF_DEF_REL_", "BU_SG_REL_", "BU_EV_REL_", "BU_BO_REL_",
     "SIGTYPE_VALTYPE_", "CAT_DEF_", "CAT_", "FILTER", "BA_DEF_SGTYPE_", "BA_SGTYPE_", "EV_DATA_"};
 
-// CANdb++ parks signals that belong to no message here; like cantools, the reader drops it.
-constexpr std::uint32_t kIndependentSignals = 0xC0000000u;
+const std::set<std::string, std::less<>> kModelled = {
+    "VERSION", "NS_", "BS_", "BU_", "BO_", "SG_", "CM_", "BA_DEF_", "BA_DEF_DEF_", "BA_",
+    "VAL_", "VAL_TABLE_", "SIG_VALTYPE_", "SG_MUL_VAL_"};
 
-class Parser {
- public:
-  Parser(std::string_view text, std::string file) : lex_(text), file_(std::move(file)) {}
-  Dbc run();
+bool startsWithDigit(const std::string& s) { return !s.empty() && std::isdigit(static_cast<unsigned char>(s[0])); }
 
- private:
-  [[noreturn]] void fail(const Token& at, const std::string& reason) const {
-    throw DbcError(file_, at.line, at.column, reason);
-  }
-  Token next() {
-    Token t = lex_.next();
-    if (t.kind == Token::Kind::Error) fail(t, t.text);
-    return t;
-  }
-  const Token& peek() {
-    const Token& t = lex_.peek();
-    if (t.kind == Token::Kind::Error) fail(t, t.text);
-    return t;
-  }
-  Token expectPunct(char c) {
-    Token t = next();
-    if (t.kind != Token::Kind::Punct || t.text[0] != c) fail(t, std::string("expected '") + c + "', found " + show(t));
-    return t;
-  }
-  Token expect(Token::Kind kind, const char* what) {
-    Token t = next();
-    if (t.kind != kind) fail(t, std::string("expected ") + what + ", found " + show(t));
-    return t;
-  }
-  bool peekPunct(char c) {
-    const Token& t = peek();
-    return t.kind == Token::Kind::Punct && t.text[0] == c;
-  }
-  static std::string show(const Token& t) {
-    switch (t.kind) {
-      case Token::Kind::End: return "end of file";
-      case Token::Kind::String: return "string \"" + t.text + "\"";
-      default: return "'" + t.text + "'";
-    }
-  }
-  double number(const Token& t) const;
-  std::int64_t integer(const Token& t) const;
-  double readNumber(const char* what) { return number(expect(Token::Kind::Number, what)); }
-  std::int64_t readInteger(const char* what) { return integer(expect(Token::Kind::Number, what)); }
+}  // namespace
 
-  void parseStatement(const Token& kw);
-  void parseMessage(const Token& kw);
-  void parseSignal(const Token& kw);
-  void parseComment();
-  void parseAttributeDef(bool relation);
-  void parseAttributeDefault();
-  void parseAttribute();
-  void parseValueDescriptions();
-  void parseValueTable();
-  void parseSignalValueType();
-  void skipStatement(const Token& kw);
-  void skipIndented(int line);
-  AttributeValue readAttributeValue(const AttributeDef* def, const Token& name);
-  Message& messageById(const Token& at, std::int64_t raw_id);
-  Signal& signalOf(Message& m, const Token& at);
-  void validate() const;
-  void validateSignal(const Message& m, const Signal& s) const;
+bool isDbcKeyword(std::string_view word) { return kSkipped.count(word) != 0 || kModelled.count(word) != 0; }
 
-  DbcLexer lex_;
-  std::string file_;
-  Dbc dbc_;
-  Message* current_ = nullptr;  // the BO_ whose SG_ lines are being read
-  bool skipping_ = false;       // inside VECTOR__INDEPENDENT_SIG_MSG
-};
+void Parser::fail(const Token& at, const std::string& reason) const { fail(at.line, at.column, reason); }
+
+void Parser::fail(int line, int column, const std::string& reason) const {
+  throw DbcError(file_, line, column, reason);
+}
+
+void Parser::tolerate(int line, int column, const char* tolerance, const std::string& reason) {
+  if (options_.strict) fail(line, column, reason + " [" + tolerance + "; an error with --strict]");
+  dbc_.warnings.push_back(DbcWarning{line, column, tolerance, reason});
+}
+
+Token Parser::next() {
+  Token t = lex_.next();
+  if (t.kind == Token::Kind::Error) fail(t, t.text);
+  return t;
+}
+
+const Token& Parser::peek() {
+  const Token& t = lex_.peek();
+  if (t.kind == Token::Kind::Error) fail(t, t.text);
+  return t;
+}
+
+Token Parser::expectPunct(char c) {
+  Token t = next();
+  if (t.kind != Token::Kind::Punct || t.text[0] != c) fail(t, std::string("expected '") + c + "', found " + show(t));
+  return t;
+}
+
+Token Parser::expect(Token::Kind kind, const char* what) {
+  Token t = next();
+  if (t.kind != kind) fail(t, std::string("expected ") + what + ", found " + show(t));
+  return t;
+}
+
+Token Parser::name(const char* what) {
+  Token t = expect(Token::Kind::Ident, what);
+  if (startsWithDigit(t.text))
+    tolerate(t, "name-starts-with-digit", std::string(what) + " '" + t.text + "' starts with a digit; read as a name");
+  return t;
+}
+
+bool Parser::peekPunct(char c) {
+  const Token& t = peek();
+  return t.kind == Token::Kind::Punct && t.text[0] == c;
+}
+
+void Parser::endStatement(const Token& kw) {
+  const Token& t = peek();
+  if (t.kind == Token::Kind::Ident && t.line > kw.line && isDbcKeyword(t.text)) {
+    tolerate(kw, "missing-semicolon", kw.text + " statement without its closing ';'; it ends where " + t.text +
+                                          " starts, at " + std::to_string(t.line) + ":" + std::to_string(t.column));
+    return;
+  }
+  if (t.kind == Token::Kind::End) {
+    tolerate(kw, "missing-semicolon", kw.text + " statement without its closing ';'; it ends at the end of the file");
+    return;
+  }
+  expectPunct(';');
+}
+
+std::string Parser::show(const Token& t) {
+  switch (t.kind) {
+    case Token::Kind::End: return "end of file";
+    case Token::Kind::String: return "string \"" + t.text + "\"";
+    default: return "'" + t.text + "'";
+  }
+}
 
 double Parser::number(const Token& t) const {
   double v = 0.0;
@@ -123,13 +135,18 @@ std::int64_t Parser::integer(const Token& t) const {
 }
 
 Dbc Parser::run() {
+  dbc_.file = file_;
   for (;;) {
     const Token kw = next();
     if (kw.kind == Token::Kind::End) break;
     if (kw.kind != Token::Kind::Ident) fail(kw, "expected a keyword, found " + show(kw));
     parseStatement(kw);
   }
+  applyLongNames();
   validate();
+  std::stable_sort(dbc_.warnings.begin(), dbc_.warnings.end(), [](const DbcWarning& a, const DbcWarning& b) {
+    return a.line != b.line ? a.line < b.line : a.column < b.column;
+  });
   return std::move(dbc_);
 }
 
@@ -145,32 +162,45 @@ void Parser::parseStatement(const Token& kw) {
     expectPunct(':');
     while (peek().kind != Token::Kind::End && peek().line == kw.line) next();  // optional baud rate
   } else if (k == "BU_") {
-    expectPunct(':');
-    while (peek().kind == Token::Kind::Ident && peek().line == kw.line) dbc_.nodes.push_back(next().text);
+    parseNodes(kw);
   } else if (k == "BO_") {
     parseMessage(kw);
   } else if (k == "SG_") {
     parseSignal(kw);
   } else if (k == "CM_") {
-    parseComment();
+    parseComment(kw);
   } else if (k == "BA_DEF_") {
-    parseAttributeDef(false);
+    parseAttributeDef(kw);
   } else if (k == "BA_DEF_DEF_") {
-    parseAttributeDefault();
+    parseAttributeDefault(kw);
   } else if (k == "BA_") {
-    parseAttribute();
+    parseAttribute(kw);
   } else if (k == "VAL_") {
-    parseValueDescriptions();
+    parseValueDescriptions(kw);
   } else if (k == "VAL_TABLE_") {
-    parseValueTable();
+    parseValueTable(kw);
   } else if (k == "SIG_VALTYPE_") {
-    parseSignalValueType();
+    parseSignalValueType(kw);
   } else if (k == "SG_MUL_VAL_") {
-    fail(kw, "extended multiplexing (SG_MUL_VAL_) is not supported: its signals would decode wrongly");
+    parseExtendedMultiplexing(kw);
   } else if (kSkipped.count(k) != 0) {
     skipStatement(kw);
   } else {
-    fail(kw, "unknown keyword '" + k + "'");
+    skipUnknown(kw);
+  }
+}
+
+// Node names after "BU_:", on its line or, as hand edits leave them, on the lines below.
+void Parser::parseNodes(const Token& kw) {
+  expectPunct(':');
+  bool warned = false;
+  while (peek().kind == Token::Kind::Ident && !isDbcKeyword(peek().text)) {
+    if (peek().line != kw.line && !warned) {
+      warned = true;
+      tolerate(peek(), "node-list-continued", "node list of BU_ (line " + std::to_string(kw.line) +
+                                                  ") continues on this line; read as more node names");
+    }
+    dbc_.nodes.push_back(name("a node name").text);
   }
 }
 
@@ -181,10 +211,50 @@ void Parser::skipIndented(int line) {
 
 void Parser::skipStatement(const Token& kw) {
   for (;;) {
-    const Token t = next();
-    if (t.kind == Token::Kind::End) fail(kw, kw.text + " without its closing ';'");
-    if (t.kind == Token::Kind::Punct && t.text[0] == ';') return;
+    const Token& t = peek();
+    if (t.kind == Token::Kind::End) {
+      tolerate(kw, "missing-semicolon", kw.text + " statement without its closing ';'; it ends at the end of the file");
+      return;
+    }
+    if (t.kind == Token::Kind::Ident && t.column == 1 && t.line > kw.line && isDbcKeyword(t.text)) {
+      tolerate(kw, "missing-semicolon", kw.text + " statement without its closing ';'; it ends where " + t.text +
+                                            " starts, at line " + std::to_string(t.line));
+      return;
+    }
+    const Token n = next();
+    if (n.kind == Token::Kind::Punct && n.text[0] == ';') return;
   }
+}
+
+void Parser::skipUnknown(const Token& kw) {
+  tolerate(kw, "unknown-keyword", "unknown keyword '" + kw.text + "'; its statement is skipped");
+  skipStatement(kw);
+}
+
+// A statement whose message or signal is not in the file: the rest of it is dropped.
+void Parser::skipRest(const Token& kw) {
+  while (peek().kind != Token::Kind::End && !peekPunct(';')) {
+    if (peek().kind == Token::Kind::Ident && peek().line > kw.line && isDbcKeyword(peek().text)) break;
+    next();
+  }
+  endStatement(kw);
+}
+
+std::uint32_t Parser::normaliseId(const Token& at, std::int64_t raw, bool& extended) {
+  if (raw < 0 || raw > 0xFFFFFFFFLL) fail(at, "message id " + at.text + " out of range");
+  const auto id = static_cast<std::uint32_t>(raw);
+  extended = (id & kExtendedFlag) != 0;
+  std::uint32_t low = id & 0x1FFFFFFFu;
+  if ((id & 0x60000000u) != 0)
+    tolerate(at, "id-high-bits", "message id " + at.text + " has bits 29-30 set; they are ignored: id " +
+                                     std::to_string(low));
+  if (!extended && low > 0x7FFu) {
+    extended = true;
+    tolerate(at, "id-beyond-11-bits", "message id " + at.text +
+                                          " does not fit 11 bits and lacks the extended flag (bit 31); read as a "
+                                          "29-bit extended identifier");
+  }
+  return low;
 }
 
 void Parser::parseMessage(const Token& kw) {
@@ -192,8 +262,7 @@ void Parser::parseMessage(const Token& kw) {
   m.line = kw.line;
   const Token id_tok = expect(Token::Kind::Number, "a message id");
   const std::int64_t raw = integer(id_tok);
-  if (raw < 0 || raw > 0xFFFFFFFFLL) fail(id_tok, "message id out of range");
-  if (static_cast<std::uint32_t>(raw) == kIndependentSignals) {  // read it, keep nothing
+  if (raw == kIndependentSignals) {  // read it, keep nothing
     expect(Token::Kind::Ident, "a message name");
     expectPunct(':');
     expect(Token::Kind::Number, "the message length");
@@ -201,20 +270,38 @@ void Parser::parseMessage(const Token& kw) {
     skipping_ = true;
     return;
   }
-  m.extended = (static_cast<std::uint32_t>(raw) & kExtendedFlag) != 0;
-  m.id = static_cast<std::uint32_t>(raw) & ~kExtendedFlag;
-  if (m.id > (m.extended ? 0x1FFFFFFFu : 0x7FFu)) fail(id_tok, "message id does not fit an " +
-                                                            std::string(m.extended ? "29" : "11") + "-bit identifier");
-  m.name = expect(Token::Kind::Ident, "a message name").text;
+  m.id = normaliseId(id_tok, raw, m.extended);
+  m.name = name("a message name").text;
   expectPunct(':');
   const Token dlc = expect(Token::Kind::Number, "the message length");
   m.dlc = static_cast<int>(integer(dlc));
   static const std::set<int> kLengths = {0, 1, 2, 3, 4, 5, 6, 7, 8, 12, 16, 20, 24, 32, 48, 64};
   if (kLengths.count(m.dlc) == 0) fail(dlc, "message length " + dlc.text + " is not a CAN or CAN FD length");
-  m.sender = expect(Token::Kind::Ident, "the sending node").text;
+  m.sender = name("the sending node").text;
   if (dbc_.find(m.id, m.extended) != nullptr) fail(id_tok, "message id " + id_tok.text + " defined twice");
+  by_raw_id_[static_cast<std::uint32_t>(raw)] = dbc_.messages.size();
   dbc_.messages.push_back(std::move(m));
   current_ = &dbc_.messages.back();
+}
+
+// After the signal name: "M", "mN" or "mNM" (extended multiplexing: a multiplexed multiplexor).
+void Parser::parseMultiplexIndicator(Signal& s) {
+  const Token mux = next();
+  if (mux.text == "M" || mux.text == "m") {
+    if (mux.text == "m")
+      tolerate(mux, "multiplexor-lowercase", "multiplexer indicator 'm' without a value; read as 'M', the multiplexor");
+    s.is_multiplexor = true;
+    return;
+  }
+  if (mux.text.size() < 2 || mux.text[0] != 'm')
+    fail(mux, "expected ':' or a multiplexer indicator, found '" + mux.text + "'");
+  std::string digits = mux.text.substr(1);
+  if (digits.back() == 'M') s.is_multiplexor = true, digits.pop_back();
+  std::int64_t v = 0;
+  const auto r = std::from_chars(digits.data(), digits.data() + digits.size(), v);
+  if (digits.empty() || r.ec != std::errc() || r.ptr != digits.data() + digits.size())
+    fail(mux, "malformed multiplexer '" + mux.text + "'");
+  s.mux_value = v;
 }
 
 void Parser::parseSignal(const Token& kw) {
@@ -225,23 +312,9 @@ void Parser::parseSignal(const Token& kw) {
   if (current_ == nullptr) fail(kw, "SG_ outside a BO_ message");
   Signal s;
   s.line = kw.line;
-  const Token name = expect(Token::Kind::Ident, "a signal name");
-  s.name = name.text;
-  if (peek().kind == Token::Kind::Ident) {  // multiplexing: M, mN or mNM
-    const Token mux = next();
-    if (mux.text == "M") {
-      s.is_multiplexor = true;
-    } else if (mux.text.size() >= 2 && mux.text[0] == 'm') {
-      std::string digits = mux.text.substr(1);
-      if (digits.back() == 'M') fail(mux, "extended multiplexing ('" + mux.text + "') is not supported");
-      std::int64_t v = 0;
-      const auto r = std::from_chars(digits.data(), digits.data() + digits.size(), v);
-      if (r.ec != std::errc() || r.ptr != digits.data() + digits.size()) fail(mux, "malformed multiplexer '" + mux.text + "'");
-      s.mux_value = v;
-    } else {
-      fail(mux, "expected ':' or a multiplexer indicator, found '" + mux.text + "'");
-    }
-  }
+  const Token sig = name("a signal name");
+  s.name = sig.text;
+  if (peek().kind == Token::Kind::Ident) parseMultiplexIndicator(s);
   expectPunct(':');
   s.start_bit = static_cast<int>(readInteger("the start bit"));
   expectPunct('|');
@@ -265,224 +338,26 @@ void Parser::parseSignal(const Token& kw) {
   expectPunct(']');
   s.unit = expect(Token::Kind::String, "the unit string").text;
   while (peek().kind == Token::Kind::Ident && peek().line == kw.line) {
-    s.receivers.push_back(next().text);
+    s.receivers.push_back(name("a receiving node").text);
     if (peekPunct(',')) next();
   }
-  if (current_->signalIndex(s.name) >= 0) fail(name, "signal " + s.name + " defined twice in " + current_->name);
+  if (current_->signalIndex(s.name) >= 0) fail(sig, "signal " + s.name + " defined twice in " + current_->name);
   current_->signals.push_back(std::move(s));
 }
 
-Message& Parser::messageById(const Token& at, std::int64_t raw) {
-  const auto id = static_cast<std::uint32_t>(raw);
-  if (id == kIndependentSignals) fail(at, "refers to the dropped VECTOR__INDEPENDENT_SIG_MSG");
-  for (Message& m : dbc_.messages)
-    if (m.id == (id & ~kExtendedFlag) && m.extended == ((id & kExtendedFlag) != 0)) return m;
-  fail(at, "no message with id " + at.text);
-}
+}  // namespace detail
 
-Signal& Parser::signalOf(Message& m, const Token& at) {
-  const int i = m.signalIndex(at.text);
-  if (i < 0) fail(at, "message " + m.name + " has no signal " + at.text);
-  return m.signals[static_cast<std::size_t>(i)];
-}
-
-void Parser::parseComment() {
-  const Token what = next();
-  if (what.kind == Token::Kind::String) {
-    dbc_.comment = what.text;
-  } else if (what.text == "BU_") {
-    const std::string node = expect(Token::Kind::Ident, "a node name").text;
-    dbc_.node_comments[node] = expect(Token::Kind::String, "the comment").text;
-  } else if (what.text == "BO_" || what.text == "SG_") {
-    const Token id = expect(Token::Kind::Number, "a message id");
-    Message& m = messageById(id, integer(id));
-    if (what.text == "BO_") {
-      m.comment = expect(Token::Kind::String, "the comment").text;
-    } else {
-      Signal& s = signalOf(m, expect(Token::Kind::Ident, "a signal name"));
-      s.comment = expect(Token::Kind::String, "the comment").text;
-    }
-  } else if (what.text == "EV_") {
-    expect(Token::Kind::Ident, "an environment variable");
-    expect(Token::Kind::String, "the comment");
-  } else {
-    fail(what, "expected a comment string or BU_, BO_, SG_, EV_, found " + show(what));
-  }
-  expectPunct(';');
-}
-
-void Parser::parseAttributeDef(bool /*relation*/) {
-  AttributeDef d;
-  if (peek().kind == Token::Kind::Ident) {
-    const Token obj = next();
-    if (obj.text == "BU_") d.object = AttributeDef::Object::Node;
-    else if (obj.text == "BO_") d.object = AttributeDef::Object::Message;
-    else if (obj.text == "SG_") d.object = AttributeDef::Object::Signal;
-    else if (obj.text == "EV_") d.object = AttributeDef::Object::EnvVar;
-    else fail(obj, "expected BU_, BO_, SG_ or EV_, found '" + obj.text + "'");
-  }
-  d.name = expect(Token::Kind::String, "the attribute name").text;
-  const Token kind = expect(Token::Kind::Ident, "the attribute type");
-  if (kind.text == "INT" || kind.text == "HEX" || kind.text == "FLOAT") {
-    d.kind = kind.text == "INT" ? AttributeDef::Kind::Int : kind.text == "HEX" ? AttributeDef::Kind::Hex
-                                                                               : AttributeDef::Kind::Float;
-    d.minimum = readNumber("the minimum");
-    d.maximum = readNumber("the maximum");
-  } else if (kind.text == "STRING") {
-    d.kind = AttributeDef::Kind::String;
-  } else if (kind.text == "ENUM") {
-    d.kind = AttributeDef::Kind::Enum;
-    d.enum_values.push_back(expect(Token::Kind::String, "an enum value").text);
-    while (peekPunct(',')) {
-      next();
-      d.enum_values.push_back(expect(Token::Kind::String, "an enum value").text);
-    }
-  } else {
-    fail(kind, "unknown attribute type '" + kind.text + "'");
-  }
-  expectPunct(';');
-  dbc_.attribute_defs.push_back(std::move(d));
-}
-
-AttributeValue Parser::readAttributeValue(const AttributeDef* def, const Token& name) {
-  const Token v = next();
-  if (v.kind == Token::Kind::String) {
-    if (def != nullptr && def->kind == AttributeDef::Kind::Enum) {  // defaults name the enum value
-      for (std::size_t i = 0; i < def->enum_values.size(); ++i)
-        if (def->enum_values[i] == v.text) return static_cast<std::int64_t>(i);
-      fail(v, "\"" + v.text + "\" is not a value of enum attribute " + name.text);
-    }
-    return v.text;
-  }
-  if (v.kind != Token::Kind::Number) fail(v, "expected an attribute value, found " + show(v));
-  if (def != nullptr && def->kind == AttributeDef::Kind::Float) return number(v);
-  if (v.text.find_first_of(".eE") != std::string::npos && v.text.find_first_of("xX") == std::string::npos)
-    return number(v);
-  const std::int64_t i = integer(v);
-  if (def != nullptr && def->kind == AttributeDef::Kind::Enum &&
-      (i < 0 || i >= static_cast<std::int64_t>(def->enum_values.size())))
-    fail(v, "enum attribute " + name.text + " has no value " + v.text);
-  return i;
-}
-
-void Parser::parseAttributeDefault() {
-  const Token name = expect(Token::Kind::String, "the attribute name");
-  AttributeDef* def = nullptr;
-  for (AttributeDef& d : dbc_.attribute_defs)
-    if (d.name == name.text) def = &d;
-  if (def == nullptr) fail(name, "default for undefined attribute \"" + name.text + "\"");
-  def->default_value = readAttributeValue(def, name);
-  expectPunct(';');
-}
-
-void Parser::parseAttribute() {
-  const Token name = expect(Token::Kind::String, "the attribute name");
-  const AttributeDef* def = dbc_.attributeDef(name.text);
-  if (def == nullptr) fail(name, "value for undefined attribute \"" + name.text + "\"");
-  std::map<std::string, AttributeValue>* target = &dbc_.attributes;
-  if (peek().kind == Token::Kind::Ident) {
-    const Token obj = next();
-    if (obj.text == "BO_" || obj.text == "SG_") {
-      const Token id = expect(Token::Kind::Number, "a message id");
-      Message& m = messageById(id, integer(id));
-      target = obj.text == "BO_" ? &m.attributes : &signalOf(m, expect(Token::Kind::Ident, "a signal name")).attributes;
-    } else if (obj.text == "BU_" || obj.text == "EV_") {
-      expect(Token::Kind::Ident, "a name");
-      target = nullptr;  // node and environment attributes are not modelled
-    } else {
-      fail(obj, "expected BU_, BO_, SG_ or EV_, found '" + obj.text + "'");
-    }
-  }
-  AttributeValue v = readAttributeValue(def, name);
-  if (target != nullptr) (*target)[name.text] = std::move(v);
-  expectPunct(';');
-}
-
-void Parser::parseValueDescriptions() {
-  const Token first = next();
-  std::map<std::int64_t, std::string>* into = nullptr;
-  if (first.kind == Token::Kind::Number) {
-    Message& m = messageById(first, integer(first));
-    into = &signalOf(m, expect(Token::Kind::Ident, "a signal name")).values;
-  } else if (first.kind != Token::Kind::Ident) {
-    fail(first, "expected a message id or an environment variable, found " + show(first));
-  }
-  std::map<std::int64_t, std::string> values;
-  while (!peekPunct(';')) {
-    const std::int64_t v = readInteger("a value");
-    values[v] = expect(Token::Kind::String, "its description").text;
-  }
-  next();
-  if (into != nullptr) *into = std::move(values);
-}
-
-void Parser::parseValueTable() {
-  const std::string name = expect(Token::Kind::Ident, "a value table name").text;
-  auto& table = dbc_.value_tables[name];
-  while (!peekPunct(';')) {
-    const std::int64_t v = readInteger("a value");
-    table[v] = expect(Token::Kind::String, "its description").text;
-  }
-  next();
-}
-
-void Parser::parseSignalValueType() {
-  const Token id = expect(Token::Kind::Number, "a message id");
-  Message& m = messageById(id, integer(id));
-  Signal& s = signalOf(m, expect(Token::Kind::Ident, "a signal name"));
-  if (peekPunct(':')) next();
-  const Token t = expect(Token::Kind::Number, "the value type (0, 1 or 2)");
-  const std::int64_t v = integer(t);
-  if (v < 0 || v > 2) fail(t, "signal value type must be 0 (integer), 1 (float) or 2 (double)");
-  s.type = v == 0 ? ValueType::Integer : v == 1 ? ValueType::Float32 : ValueType::Float64;
-  expectPunct(';');
-}
-
-void Parser::validateSignal(const Message& m, const Signal& s) const {
-  auto bad = [&](const std::string& why) {
-    throw DbcError(file_, s.line, 1, "signal " + m.name + "." + s.name + ": " + why);
-  };
-  const int bits = 8 * m.dlc;
-  if (s.length < 1 || s.length > 64) bad("length must be 1..64 bits");
-  if (s.type == ValueType::Float32 && s.length != 32) bad("a float signal must be 32 bits long");
-  if (s.type == ValueType::Float64 && s.length != 64) bad("a double signal must be 64 bits long");
-  if (s.start_bit < 0 || s.start_bit >= bits) bad("start bit " + std::to_string(s.start_bit) + " outside the " +
-                                                  std::to_string(m.dlc) + "-byte message");
-  if (s.order == ByteOrder::Intel) {
-    if (s.start_bit + s.length > bits) bad("runs past the end of the message");
-  } else {
-    // Motorola: counted from the MSB, down through the byte and on into the next byte's bit 7.
-    const int msb = (s.start_bit / 8) * 8 + (7 - s.start_bit % 8);  // position in big-endian order
-    if (msb + s.length > bits) bad("runs past the end of the message");
-  }
-  if (s.factor == 0.0) bad("factor must not be 0");
-  if (s.mux_value && m.multiplexor() == nullptr) bad("multiplexed, but the message has no multiplexor");
-}
-
-void Parser::validate() const {
-  for (const Message& m : dbc_.messages) {
-    int multiplexors = 0;
-    for (const Signal& s : m.signals) {
-      validateSignal(m, s);
-      multiplexors += s.is_multiplexor && !s.mux_value;
-    }
-    if (multiplexors > 1) throw DbcError(file_, m.line, 1, "message " + m.name + " has more than one multiplexor");
-  }
-}
-
-}  // namespace
-
-Dbc parseDbc(std::string_view text, const std::string& file_name) {
+Dbc parseDbc(std::string_view text, const std::string& file_name, const DbcOptions& options) {
   if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);  // a UTF-8 byte-order mark
-  return Parser(text, file_name).run();
+  return detail::Parser(text, file_name, options).run();
 }
 
-Dbc loadDbc(const std::filesystem::path& path) {
+Dbc loadDbc(const std::filesystem::path& path, const DbcOptions& options) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw DbcError(path.string(), 0, 0, "cannot open the file");
   std::ostringstream ss;
   ss << in.rdbuf();
-  return parseDbc(ss.str(), path.string());
+  return parseDbc(ss.str(), path.string(), options);
 }
 
 }  // namespace hil::fwif

@@ -1,5 +1,6 @@
 #include "firmware_iface/signal_codec.hpp"
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <limits>
@@ -28,9 +29,13 @@ SignalCodec::SignalCodec(const Message& message) : message_(&message) {
       l.raw_min = 0;
       l.raw_max = s.length >= 63 ? std::numeric_limits<std::int64_t>::max() : (std::int64_t{1} << s.length) - 1;
     }
-    l.mux_source = s.mux_value ? mux_index : -1;
-    l.mux_value = s.mux_value.value_or(0);
-    layout_.push_back(l);
+    // Extended multiplexing names the multiplexor; simple multiplexing means the message's "M".
+    l.mux_source = !s.mux_switch.empty() ? message.signalIndex(s.mux_switch) : s.mux_value ? mux_index : -1;
+    if (!s.mux_ranges.empty()) l.mux_ranges = s.mux_ranges;
+    else if (s.mux_value) l.mux_ranges = {MuxRange{*s.mux_value, *s.mux_value}};
+    const int last = l.motorola ? l.lsb : l.lsb + l.length - 1;
+    l.clipped = last >= 8 * message.dlc;
+    layout_.push_back(std::move(l));
   }
 }
 
@@ -54,11 +59,12 @@ std::uint64_t SignalCodec::bitsOf(const Words& w, const Layout& l) {
 }
 
 std::uint64_t SignalCodec::extract(const CanFrame& f, const Layout& l) const {
-  if (message_->dlc <= 8) return bitsOf(words(f), l);  // fast path: the payload as a 64-bit word
+  if (message_->dlc <= 8 && !l.clipped) return bitsOf(words(f), l);  // fast path: the payload as a 64-bit word
   std::uint64_t v = 0;
+  const int bytes = std::min<int>(f.len, message_->dlc);
   for (int k = 0; k < l.length; ++k) {  // k-th bit from the least significant
     const int b = l.motorola ? l.lsb - k : l.lsb + k;
-    if (b / 8 < f.len) v |= static_cast<std::uint64_t>(bitAt(f, b, l.motorola)) << k;
+    if (b / 8 < bytes) v |= static_cast<std::uint64_t>(bitAt(f, b, l.motorola)) << k;
   }
   return v;
 }
@@ -73,6 +79,7 @@ void SignalCodec::insert(CanFrame& f, const Layout& l, std::uint64_t bits) const
   for (int k = 0; k < l.length; ++k) {
     const int b = l.motorola ? l.lsb - k : l.lsb + k;
     const int byte = b / 8, bit = l.motorola ? 7 - b % 8 : b % 8;
+    if (byte >= message_->dlc) continue;  // past the message's end: never sent
     auto& d = f.data[static_cast<std::size_t>(byte)];
     d = static_cast<std::uint8_t>((d & ~(1u << bit)) | (((bits >> k) & 1u) << bit));
   }
@@ -114,16 +121,11 @@ int SignalCodec::encode(std::span<const double> physical, CanFrame& out) const {
   std::uint64_t le = 0, be = 0;
   for (std::size_t i = 0; i < layout_.size() && i < physical.size(); ++i) {
     const Layout& l = layout_[i];
-    if (l.mux_source >= 0) {  // present only when the multiplexor's raw value selects it
-      const auto m = static_cast<std::size_t>(l.mux_source);
-      if (m >= physical.size()) continue;
-      const Layout& ml = layout_[m];
-      if (std::llround((physical[m] - ml.offset) / ml.factor) != l.mux_value) continue;
-    }
+    if (!presentFor(physical, i)) continue;
     bool sat = false;
     const std::uint64_t bits = toBits(l, physical[i], sat);
     saturated += sat;
-    if (message_->dlc > 8) {
+    if (message_->dlc > 8 || l.clipped) {
       insert(out, l, bits);
     } else if (l.motorola) {
       be |= bits << (63 - l.lsb);
@@ -133,8 +135,35 @@ int SignalCodec::encode(std::span<const double> physical, CanFrame& out) const {
   }
   if (message_->dlc <= 8)
     for (std::size_t i = 0; i < 8; ++i)
-      out.data[i] = static_cast<std::uint8_t>((le >> (8 * i)) | (be >> (56 - 8 * i)));
+      out.data[i] |= static_cast<std::uint8_t>((le >> (8 * i)) | (be >> (56 - 8 * i)));
   return saturated;
+}
+
+bool SignalCodec::selects(const Layout& l, std::int64_t mux_raw) {
+  for (const MuxRange& r : l.mux_ranges)
+    if (mux_raw >= r.lo && mux_raw <= r.hi) return true;
+  return false;
+}
+
+// Present when every multiplexor up the chain is present and selects the one below it (the
+// reader rejects cycles). `w` is `f` read as words, for the fast path.
+bool SignalCodec::presentIn(const Words& w, const CanFrame& f, std::size_t signal) const {
+  const Layout& l = layout_[signal];
+  if (l.mux_source < 0) return true;
+  const auto m = static_cast<std::size_t>(l.mux_source);
+  const Layout& ml = layout_[m];
+  const std::uint64_t bits = message_->dlc <= 8 && !ml.clipped ? bitsOf(w, ml) : extract(f, ml);
+  return selects(l, signExtend(ml, bits)) && presentIn(w, f, m);
+}
+
+// The same on the values to encode: a multiplexor's value is compared by its raw value.
+bool SignalCodec::presentFor(std::span<const double> physical, std::size_t signal) const {
+  const Layout& l = layout_[signal];
+  if (l.mux_source < 0) return true;
+  const auto m = static_cast<std::size_t>(l.mux_source);
+  if (m >= physical.size()) return false;
+  const Layout& ml = layout_[m];
+  return selects(l, std::llround((physical[m] - ml.offset) / ml.factor)) && presentFor(physical, m);
 }
 
 std::int64_t SignalCodec::raw(const CanFrame& in, std::size_t signal) const {
@@ -144,8 +173,7 @@ std::int64_t SignalCodec::raw(const CanFrame& in, std::size_t signal) const {
 
 double SignalCodec::physical(const CanFrame& in, std::size_t signal) const {
   const Layout& l = layout_.at(signal);
-  if (l.mux_source >= 0 && raw(in, static_cast<std::size_t>(l.mux_source)) != l.mux_value)
-    return std::numeric_limits<double>::quiet_NaN();
+  if (!presentIn(words(in), in, signal)) return std::numeric_limits<double>::quiet_NaN();
   return fromBits(l, extract(in, l));
 }
 
@@ -157,14 +185,11 @@ void SignalCodec::decode(const CanFrame& in, std::span<double> out) const {
   const Words w = words(in);  // read the payload once for all signals
   for (std::size_t i = 0; i < layout_.size() && i < out.size(); ++i) {
     const Layout& l = layout_[i];
-    if (l.mux_source >= 0) {
-      const Layout& m = layout_[static_cast<std::size_t>(l.mux_source)];
-      if (signExtend(m, bitsOf(w, m)) != l.mux_value) {
-        out[i] = std::numeric_limits<double>::quiet_NaN();
-        continue;
-      }
+    if (l.mux_source >= 0 && !presentIn(w, in, i)) {
+      out[i] = std::numeric_limits<double>::quiet_NaN();
+      continue;
     }
-    out[i] = fromBits(l, bitsOf(w, l));
+    out[i] = fromBits(l, l.clipped ? extract(in, l) : bitsOf(w, l));
   }
 }
 

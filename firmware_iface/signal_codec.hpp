@@ -1,7 +1,10 @@
 #pragma once
 // Packs and unpacks the signals of one DBC message: physical values ↔ frame bytes, either byte
-// order, signed or unsigned, integer or float, factor and offset, multiplexing. Per-signal bit
-// positions are worked out once, so a frame costs a few shifts and masks per signal.
+// order, signed or unsigned, integer or float, factor and offset, simple and extended multiplexing
+// (a signal is present when its multiplexor is present and its raw value lies in the signal's
+// ranges). Per-signal bit positions are worked out once, so a frame costs a few shifts and masks
+// per signal. Bits of a signal that runs past the message's end (a tolerated DBC irregularity)
+// read as 0 and are never written.
 
 #include <cstdint>
 #include <span>
@@ -40,7 +43,8 @@ class SignalCodec {
     double factor, offset;
     std::int64_t raw_min, raw_max;  // what the bits can hold
     int mux_source;                 // index of the multiplexor, -1 when always present
-    std::int64_t mux_value;
+    std::vector<MuxRange> mux_ranges;  // raw values of that multiplexor that select this signal
+    bool clipped;                   // runs past the message's end: bit by bit, within it
   };
   struct Words {  // the payload of a frame of up to 8 bytes, read both ways
     std::uint64_t le = 0, be = 0;
@@ -51,6 +55,9 @@ class SignalCodec {
   std::int64_t signExtend(const Layout& l, std::uint64_t bits) const;
   void insert(CanFrame& f, const Layout& l, std::uint64_t bits) const;
   std::uint64_t toBits(const Layout& l, double physical, bool& saturated) const;
+  static bool selects(const Layout& l, std::int64_t mux_raw);
+  bool presentIn(const Words& w, const CanFrame& f, std::size_t signal) const;
+  bool presentFor(std::span<const double> physical, std::size_t signal) const;
   double fromBits(const Layout& l, std::uint64_t bits) const;
 
   const Message* message_;

@@ -56,6 +56,7 @@ hil_add_test(hil_firmware_iface_tests
   SOURCES
     firmware_iface/bus_load_test.cpp
     firmware_iface/catalogue_test.cpp
+    firmware_iface/dbc_corpus_test.cpp
     firmware_iface/dbc_parser_test.cpp
     firmware_iface/frame_log_test.cpp
     firmware_iface/lockstep_test.cpp

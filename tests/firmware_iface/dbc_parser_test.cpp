@@ -84,7 +84,8 @@ TEST(DbcParser, ReadsMotorolaSignedFloatMultiplexedAndExtended) {
 struct Bad {
   const char* text;
   int line, column;
-  const char* reason;  // a part of the message
+  const char* reason;      // a part of the message
+  bool tolerated = false;  // read with a warning by default; refused only with strict
 };
 
 class DbcParserRejects : public ::testing::TestWithParam<Bad> {};
@@ -92,7 +93,13 @@ class DbcParserRejects : public ::testing::TestWithParam<Bad> {};
 TEST_P(DbcParserRejects, MalformedFilesWithLineColumnAndReason) {
   const Bad& b = GetParam();
   try {
-    parseDbc(b.text, "bad.dbc");
+    if (b.tolerated) {
+      const Dbc lenient = parseDbc(b.text, "bad.dbc");
+      ASSERT_FALSE(lenient.warnings.empty()) << b.text;
+      EXPECT_EQ(lenient.warnings[0].line, b.line);
+      EXPECT_EQ(lenient.warnings[0].column, b.column);
+    }
+    parseDbc(b.text, "bad.dbc", DbcOptions{true});
     FAIL() << "accepted: " << b.text;
   } catch (const DbcError& e) {
     EXPECT_EQ(e.file(), "bad.dbc");
@@ -109,20 +116,21 @@ INSTANTIATE_TEST_SUITE_P(
         Bad{"BO_ 100 M 8 ECU\n", 1, 11, "expected ':'"},
         Bad{"BO_ 100 M: 8 ECU\n SG_ S : 0|8@2+ (1,0) [0|1] \"\" X\n", 2, 14, "byte order"},
         Bad{"BO_ 100 M: 8 ECU\n SG_ S : 0|8@1+ (1,0) [0|1] \"unit X\n", 2, 29, "unterminated string"},
-        Bad{"BO_ 100 M: 8 ECU\nFOO_ 1;\n", 2, 1, "unknown keyword 'FOO_'"},
-        Bad{"BO_ 100 M: 2 ECU\n SG_ S : 8|16@1+ (1,0) [0|1] \"\" X\n", 2, 1, "runs past the end"},
+        Bad{"BO_ 100 M: 8 ECU\nFOO_ 1;\n", 2, 1, "unknown keyword 'FOO_'", true},
+        Bad{"BO_ 100 M: 2 ECU\n SG_ S : 8|16@1+ (1,0) [0|1] \"\" X\n", 2, 1, "runs past the end", true},
         Bad{"BO_ 100 M: 2 ECU\n SG_ S : 7|16@0+ (1,0) [0|1] \"\" X\n SG_ T : 0|17@0+ (1,0) [0|1] \"\" X\n", 3, 1,
-            "runs past the end"},
+            "runs past the end", true},
         Bad{"BO_ 100 A: 8 ECU\nBO_ 100 B: 8 ECU\n", 2, 5, "defined twice"},
-        Bad{"BO_ 100 A: 8 ECU\nCM_ BO_ 101 \"x\";\n", 2, 9, "no message with id 101"},
-        Bad{"BO_ 100 A: 8 ECU\nBA_ \"Nope\" BO_ 100 1;\n", 2, 5, "undefined attribute"},
+        Bad{"BO_ 100 A: 8 ECU\nCM_ BO_ 101 \"x\";\n", 2, 9, "names message id 101", true},
+        Bad{"BO_ 100 A: 8 ECU\nBA_ \"Nope\" BO_ 100 1;\n", 2, 5, "undefined attribute", true},
         Bad{"BO_ 100 A: 9 ECU\n", 1, 12, "not a CAN or CAN FD length"},
-        Bad{"BO_ 2048 A: 8 ECU\n", 1, 5, "11-bit"},
+        Bad{"BO_ 2048 A: 8 ECU\n", 1, 5, "does not fit 11 bits", true},
         Bad{"BO_ 100 A: 8 ECU\n SG_ S : 0|8@1+ (0,0) [0|1] \"\" X\n", 2, 1, "factor must not be 0"},
         Bad{" SG_ S : 0|8@1+ (1,0) [0|1] \"\" X\n", 1, 2, "SG_ outside a BO_"},
         Bad{"BO_ 100 A: 8 ECU\n SG_ S m1 : 0|8@1+ (1,0) [0|1] \"\" X\n", 2, 1, "no multiplexor"},
         Bad{"BO_ 100 A: 8 ECU\n SG_ S : 0|8@1+ (1,0) [0|1e999] \"\" X\n", 2, 26, "malformed number"},
-        Bad{"BO_ 100 A: 8 ECU\nBO_TX_BU_ 100 : ECU\n", 2, 1, "without its closing ';'"}));
+        Bad{"BO_ 100 A: 8 ECU\nBO_TX_BU_ 100 : ECU\n", 2, 1, "without its closing ';'", true},
+        Bad{"BO_ 100 A: 8 ECU\n SG_ A M : 0|8@1+ (1,0) [0|1] \"\" X\nSG_MUL_VAL_ 100 A A 1-1;\n", 2, 1, "cycle"}));
 
 TEST(DbcParser, DropsCanDbsIndependentSignalsMessageAndReadsAByteOrderMark) {
   const Dbc dbc = parseDbc("\xEF\xBB\xBF" "BO_ 3221225472 VECTOR__INDEPENDENT_SIG_MSG: 0 Vector__XXX\n"
@@ -132,10 +140,15 @@ TEST(DbcParser, DropsCanDbsIndependentSignalsMessageAndReadsAByteOrderMark) {
   EXPECT_EQ(dbc.messages[0].signals.size(), 1u);
 }
 
-TEST(DbcParser, RefusesExtendedMultiplexingRatherThanDecodingItWrongly) {
-  EXPECT_THROW(parseDbc("BO_ 100 M: 8 ECU\n SG_ A M : 0|8@1+ (1,0) [0|1] \"\" X\n SG_ B m1M : 8|8@1+ (1,0) [0|1] \"\" X\n"),
-               DbcError);
-  EXPECT_THROW(parseDbc("BO_ 100 M: 8 ECU\n SG_ A M : 0|8@1+ (1,0) [0|1] \"\" X\nSG_MUL_VAL_ 100 A A 1-1;\n"), DbcError);
+TEST(DbcParser, ReadsExtendedMultiplexing) {
+  const Dbc dbc = parseDbc("BO_ 100 M: 8 ECU\n SG_ A M : 0|8@1+ (1,0) [0|1] \"\" X\n SG_ B m1M : 8|8@1+ (1,0) [0|1] \"\" X\n"
+                           " SG_ C m3 : 16|8@1+ (1,0) [0|1] \"\" X\nSG_MUL_VAL_ 100 C B 3-4, 7-7;\n", "x.dbc", DbcOptions{true});
+  const Message& m = dbc.messages.at(0);
+  EXPECT_TRUE(m.signals[1].is_multiplexor);
+  EXPECT_EQ(m.signals[1].mux_value, 1);
+  EXPECT_EQ(m.signals[2].mux_switch, "B");
+  EXPECT_EQ(m.signals[2].mux_ranges, (std::vector<MuxRange>{{3, 4}, {7, 7}}));
+  EXPECT_EQ(m.multiplexor(), &m.signals[0]);
 }
 
 TEST(DbcParser, ReportsAMissingFile) {

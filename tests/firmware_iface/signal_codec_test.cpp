@@ -186,6 +186,96 @@ TEST(SignalCodec, AgreesWithABitByBitReferenceForRandomLayouts) {
   }
 }
 
+// A random signal inside byte `byte`: "SG_ NAME IND : start|len@order+ ...", its length in `len`.
+std::string signalInByte(Rng& rng, const std::string& name, const std::string& indicator, int byte, int& len) {
+  len = 1 + static_cast<int>(rng.below(8));
+  const int lo = static_cast<int>(rng.below(static_cast<std::uint64_t>(9 - len)));  // LSB within the byte
+  const bool motorola = rng.bernoulli(0.5);
+  const int start = 8 * byte + (motorola ? lo + len - 1 : lo);  // Motorola names the MSB
+  return " SG_ " + name + indicator + " : " + std::to_string(start) + "|" + std::to_string(len) +
+         (motorola ? "@0+" : "@1+") + " (1,0) [0|0] \"\" X\n";
+}
+
+std::vector<MuxRange> randomRanges(Rng& rng, int len) {
+  std::vector<MuxRange> out;
+  const auto top = std::uint64_t{1} << len;
+  for (int i = 0, n = 1 + static_cast<int>(rng.below(3)); i < n; ++i) {
+    const auto lo = static_cast<std::int64_t>(rng.below(top));
+    out.push_back({lo, lo + static_cast<std::int64_t>(rng.below(top - static_cast<std::uint64_t>(lo)))});
+  }
+  return out;
+}
+
+std::string mulVal(const std::string& sig, const std::string& sw, const std::vector<MuxRange>& ranges) {
+  std::string s = "SG_MUL_VAL_ 291 " + sig + " " + sw;
+  for (std::size_t i = 0; i < ranges.size(); ++i)
+    s += (i ? ", " : " ") + std::to_string(ranges[i].lo) + "-" + std::to_string(ranges[i].hi);
+  return s + ";\n";
+}
+
+bool inRanges(const std::vector<MuxRange>& ranges, std::uint64_t v) {
+  for (const MuxRange& r : ranges)
+    if (static_cast<std::int64_t>(v) >= r.lo && static_cast<std::int64_t>(v) <= r.hi) return true;
+  return false;
+}
+
+// Cascaded and multiple-value multiplexing: Top (M) selects Sub (m·M) and Side by ranges, Sub
+// selects Leaf; presence and values are checked against the bit-by-bit reference, both ways.
+TEST(SignalCodec, ExtendedMultiplexingAgreesWithTheBitByBitReference) {
+  Rng rng(23);
+  for (int trial = 0; trial < 2000; ++trial) {
+    int lt = 0, ls = 0, ll = 0, lside = 0;
+    std::string sigs = signalInByte(rng, "Top", " M", 0, lt);
+    sigs += signalInByte(rng, "Sub", " m0M", 1, ls);
+    sigs += signalInByte(rng, "Leaf", " m0", 2, ll);
+    sigs += signalInByte(rng, "Side", " m0", 3, lside);
+    const auto r_sub = randomRanges(rng, lt), r_leaf = randomRanges(rng, ls), r_side = randomRanges(rng, lt);
+    const Dbc dbc = one(sigs, 4, mulVal("Sub", "Top", r_sub) + mulVal("Leaf", "Sub", r_leaf) + mulVal("Side", "Top", r_side));
+    const Message& m = dbc.messages[0];
+    const SignalCodec c(m);
+    CanFrame f;
+    f.len = 4;
+    for (std::size_t i = 0; i < 4; ++i) f.data[i] = static_cast<std::uint8_t>(rng.below(256));
+    std::vector<double> out(4);
+    c.decode(f, out);
+    const std::uint64_t top = referenceRaw(f, m.signals[0]), sub = referenceRaw(f, m.signals[1]);
+    const bool sub_on = inRanges(r_sub, top), leaf_on = sub_on && inRanges(r_leaf, sub), side_on = inRanges(r_side, top);
+    ASSERT_EQ(out[0], static_cast<double>(top)) << sigs;
+    ASSERT_EQ(std::isnan(out[1]), !sub_on) << sigs;
+    ASSERT_EQ(std::isnan(out[2]), !leaf_on) << sigs;
+    ASSERT_EQ(std::isnan(out[3]), !side_on) << sigs;
+    if (leaf_on) {
+      ASSERT_EQ(out[2], static_cast<double>(referenceRaw(f, m.signals[2]))) << sigs;
+    }
+    // Encoding writes exactly the selected signals; the others' bits stay 0.
+    std::vector<double> in;
+    for (int len : {lt, ls, ll, lside}) in.push_back(static_cast<double>(rng.below(std::uint64_t{1} << len)));
+    CanFrame g;
+    c.encode(in, g);
+    const bool e_sub = inRanges(r_sub, static_cast<std::uint64_t>(in[0]));
+    const bool e_leaf = e_sub && inRanges(r_leaf, static_cast<std::uint64_t>(in[1]));
+    const bool e_side = inRanges(r_side, static_cast<std::uint64_t>(in[0]));
+    ASSERT_EQ(referenceRaw(g, m.signals[1]), e_sub ? static_cast<std::uint64_t>(in[1]) : 0u) << sigs;
+    ASSERT_EQ(referenceRaw(g, m.signals[2]), e_leaf ? static_cast<std::uint64_t>(in[2]) : 0u) << sigs;
+    ASSERT_EQ(referenceRaw(g, m.signals[3]), e_side ? static_cast<std::uint64_t>(in[3]) : 0u) << sigs;
+  }
+}
+
+TEST(SignalCodec, BitsPastTheMessageEndReadAsZeroAndAreNeverWritten) {
+  for (const char* sig : {" SG_ A : 8|16@1+ (1,0) [0|65535] \"\" X\n", " SG_ B : 15|16@0+ (1,0) [0|65535] \"\" X\n"}) {
+    const Dbc dbc = one(sig, 2);  // 16 bits from byte 1 of a 2-byte message: 8 of them past its end
+    const SignalCodec c(dbc.messages[0]);
+    const bool intel = dbc.messages[0].signals[0].order == ByteOrder::Intel;
+    CanFrame f;
+    c.encode(std::vector<double>{intel ? 43981.0 : 52651.0}, f);  // 0xABCD, 0xCDAB: 0xCD lands in byte 1
+    EXPECT_EQ(bytes(f), (std::vector<std::uint8_t>{0x00, 0xCD})) << sig;  // the part inside
+    EXPECT_EQ(f.data[2], 0u) << sig;  // never written past the message
+    f.data[2] = 0xAA;                 // a longer frame on the bus: still not read
+    f.len = 3;
+    EXPECT_EQ(c.raw(f, 0), intel ? 0xCD : 0xCD00) << sig;
+  }
+}
+
 TEST(SignalCodec, RoundTripsEveryRobotMessageWithinHalfAStep) {
   const Dbc dbc = parseDbc(robotDbcText());
   Rng rng(11);
