@@ -1,5 +1,5 @@
 hil_add_program(hil_plant_demo SOURCES plant_demo.cpp DEPS hil::plant CLI11::CLI11)
-hil_add_program(hil_dbc SOURCES hil_dbc.cpp DEPS hil::firmware_iface CLI11::CLI11)
+hil_add_program(hil_dbc SOURCES hil_dbc.cpp hil_dbc_format.cpp DEPS hil::firmware_iface CLI11::CLI11)
 hil_add_program(hil_link_echo SOURCES hil_link_echo.cpp DEPS hil::firmware_iface CLI11::CLI11)
 hil_add_program(plan_compare SOURCES plan_compare.cpp DEPS hil::firmware_core CLI11::CLI11)
 hil_add_program(train_pid SOURCES train_pid.cpp DEPS hil::firmware_core hil::common CLI11::CLI11)

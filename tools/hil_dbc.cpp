@@ -1,9 +1,11 @@
 // hil_dbc: look at catalogues and frame logs.
-//   hil_dbc check FILE.dbc            parse, summarise, print the nominal bus load
+//   hil_dbc check FILE.dbc [--strict] parse, list what was tolerated, summarise, print the bus load
+//   hil_dbc format FILE.dbc           the file as a canonical DBC on stdout (hil_dbc_format.cpp)
+//   hil_dbc sample FILE.dbc           random frames of every message, decoded, as JSON lines
 //   hil_dbc decode LOG [--dbc FILE]   a candump log with every frame's signals decoded
 //   hil_dbc synth --out DIR           sample frames of robot.dbc in every log format, plus their
 //                                     decoded values as JSON lines (for cross-checks with other tools)
-// Exit status: 0 ok, 2 bad input or usage.
+// Exit status: 0 ok, 2 bad input or usage (with --strict: any tolerated irregularity).
 
 #include <cmath>
 #include <cstdio>
@@ -19,17 +21,22 @@
 #include "firmware_iface/catalogue.hpp"
 #include "firmware_iface/dbc_parser.hpp"
 #include "firmware_iface/frame_log.hpp"
+#include "tools/hil_dbc_format.hpp"
 
 namespace {
 
 using namespace hil::fwif;
+using hil::tools::formatDbc;
+using hil::tools::printWarnings;
+using hil::tools::sampleDbc;
 
 hil::fwif::Dbc loadOrBuiltIn(const std::string& path) {
   return path.empty() ? parseDbc(robotDbcText(), "robot.dbc") : loadDbc(path);
 }
 
-int check(const std::string& path) {
-  const Dbc dbc = loadDbc(path);
+int check(const std::string& path, bool strict) {
+  const Dbc dbc = loadDbc(path, DbcOptions{strict});
+  printWarnings(dbc);
   std::size_t signals = 0;
   for (const Message& m : dbc.messages) signals += m.signals.size();
   std::printf("%s: %zu messages, %zu signals, %zu nodes\n", path.c_str(), dbc.messages.size(), signals,
@@ -140,8 +147,16 @@ int main(int argc, char** argv) {
   std::string file, dbc, out;
   int count = 200;
   std::uint64_t seed = 1;
-  auto* c = app.add_subcommand("check", "parse a DBC, summarise it, print its bus load");
+  bool strict = false;
+  auto* c = app.add_subcommand("check", "parse a DBC, list what was tolerated, summarise it, print its bus load");
   c->add_option("file", file, "DBC file")->required();
+  c->add_flag("--strict", strict, "tolerate nothing: every irregularity is an error");
+  auto* fmt = app.add_subcommand("format", "write FILE as a canonical DBC on stdout");
+  fmt->add_option("file", file, "DBC file")->required();
+  auto* smp = app.add_subcommand("sample", "random frames of every message of FILE, decoded, as JSON lines");
+  smp->add_option("file", file, "DBC file")->required();
+  smp->add_option("--count", count, "frames per message")->check(CLI::Range(1, 100000))->capture_default_str();
+  smp->add_option("--seed", seed, "seed")->capture_default_str();
   auto* d = app.add_subcommand("decode", "print a candump log with decoded signals");
   d->add_option("log", file, "candump log")->required();
   d->add_option("--dbc", dbc, "catalogue (default: the built-in robot.dbc)");
@@ -151,7 +166,9 @@ int main(int argc, char** argv) {
   s->add_option("--seed", seed, "seed")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   try {
-    if (c->parsed()) return check(file);
+    if (c->parsed()) return check(file, strict);
+    if (fmt->parsed()) return formatDbc(file);
+    if (smp->parsed()) return sampleDbc(file, count, seed);
     if (d->parsed()) return decode(file, dbc);
     return synth(out, count, seed);
   } catch (const std::exception& e) {  // DbcError, ConfigError, I/O: all bad input here
