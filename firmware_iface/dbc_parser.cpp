@@ -80,9 +80,13 @@ Token Parser::expect(Token::Kind kind, const char* what) {
 
 Token Parser::name(const char* what) {
   Token t = expect(Token::Kind::Ident, what);
+  checkName(t, what);
+  return t;
+}
+
+void Parser::checkName(const Token& t, const char* what) {
   if (startsWithDigit(t.text))
     tolerate(t, "name-starts-with-digit", std::string(what) + " '" + t.text + "' starts with a digit; read as a name");
-  return t;
 }
 
 bool Parser::peekPunct(char c) {
@@ -262,16 +266,19 @@ void Parser::parseMessage(const Token& kw) {
   m.line = kw.line;
   const Token id_tok = expect(Token::Kind::Number, "a message id");
   const std::int64_t raw = integer(id_tok);
-  if (raw == kIndependentSignals) {  // read it, keep nothing
-    expect(Token::Kind::Ident, "a message name");
+  const Token name_tok = expect(Token::Kind::Ident, "a message name");
+  // CANdb++ writes it with id 0xC0000000, older versions with 0x40000000: known by its name too.
+  if (raw == kIndependentSignals || name_tok.text == "VECTOR__INDEPENDENT_SIG_MSG") {  // read it, keep nothing
     expectPunct(':');
     expect(Token::Kind::Number, "the message length");
     expect(Token::Kind::Ident, "the sending node");
+    independent_ids_.insert(static_cast<std::uint32_t>(raw));
     skipping_ = true;
     return;
   }
   m.id = normaliseId(id_tok, raw, m.extended);
-  m.name = name("a message name").text;
+  m.name = name_tok.text;
+  checkName(name_tok, "a message name");
   expectPunct(':');
   const Token dlc = expect(Token::Kind::Number, "the message length");
   m.dlc = static_cast<int>(integer(dlc));

@@ -4,6 +4,7 @@
 // multiplexing; dbc_parser_checks.cpp: whole-file checks). Internal to the reader.
 
 #include <map>
+#include <set>
 #include <string>
 #include <string_view>
 
@@ -37,6 +38,7 @@ class Parser {
   Token expectPunct(char c);
   Token expect(Token::Kind kind, const char* what);
   Token name(const char* what);  // an identifier; one starting with a digit is tolerated
+  void checkName(const Token& t, const char* what);
   bool peekPunct(char c);
   void endStatement(const Token& kw);  // the ';', or a tolerated missing one
   static std::string show(const Token& t);
@@ -57,6 +59,7 @@ class Parser {
   AttributeValue readAttributeValue(const AttributeDef* def, const Token& name, bool& keep);
   void parseValueDescriptions(const Token& kw);
   void parseValueTable(const Token& kw);
+  std::map<std::int64_t, std::string> readValueList();
   void parseSignalValueType(const Token& kw);
   void parseExtendedMultiplexing(const Token& kw);
   void skipStatement(const Token& kw);
@@ -67,6 +70,7 @@ class Parser {
   // The message a statement names by its id as written; nullptr (with a warning) when none.
   Message* messageById(const Token& at, std::int64_t raw_id, const char* what);
   Signal* signalOf(Message& m, const Token& at, const char* what);
+  Signal* readSignalRef(const char* what, Message*& m);  // "<id> <signal>"
   std::uint32_t normaliseId(const Token& at, std::int64_t raw, bool& extended);
 
   void applyLongNames();
@@ -81,6 +85,7 @@ class Parser {
   Message* current_ = nullptr;  // the BO_ whose SG_ lines are being read
   bool skipping_ = false;       // inside VECTOR__INDEPENDENT_SIG_MSG
   std::map<std::uint32_t, std::size_t> by_raw_id_;  // message index by the id as written
+  std::set<std::uint32_t> independent_ids_;          // ids VECTOR__INDEPENDENT_SIG_MSG was written with
 };
 
 }  // namespace hil::fwif::detail

@@ -9,7 +9,7 @@ namespace hil::fwif::detail {
 Message* Parser::messageById(const Token& at, std::int64_t raw, const char* what) {
   const auto id = static_cast<std::uint32_t>(raw);
   if (auto it = by_raw_id_.find(id); it != by_raw_id_.end()) return &dbc_.messages[it->second];
-  if (id == kIndependentSignals) return nullptr;  // the dropped pseudo-message: silently
+  if (independent_ids_.count(id) != 0 || id == kIndependentSignals) return nullptr;  // the dropped pseudo-message: silently
   const std::uint32_t low = id & 0x1FFFFFFFu;  // written another way than its BO_: read it the same way
   const bool extended = (id & kExtendedFlag) != 0 || low > 0x7FFu;
   for (Message& m : dbc_.messages)
@@ -25,6 +25,13 @@ Signal* Parser::signalOf(Message& m, const Token& at, const char* what) {
   tolerate(at, "unknown-signal", std::string(what) + " names signal " + at.text + ", which message " + m.name +
                                      " does not have; the statement is dropped");
   return nullptr;
+}
+
+// "<message id> <signal>": the signal, or nullptr (with a warning) when the file lacks either.
+Signal* Parser::readSignalRef(const char* what, Message*& m) {
+  const Token id = expect(Token::Kind::Number, "a message id");
+  m = messageById(id, integer(id), what);
+  return m != nullptr ? signalOf(*m, expect(Token::Kind::Ident, "a signal name"), what) : nullptr;
 }
 
 void Parser::parseComment(const Token& kw) {
@@ -175,29 +182,30 @@ void Parser::parseValueDescriptions(const Token& kw) {
   } else if (first.kind != Token::Kind::Ident) {
     fail(first, "expected a message id or an environment variable, found " + show(first));
   }
+  std::map<std::int64_t, std::string> values = readValueList();
+  endStatement(kw);
+  if (into != nullptr) *into = std::move(values);
+}
+
+// "<raw> "<description>" …" up to the statement's end.
+std::map<std::int64_t, std::string> Parser::readValueList() {
   std::map<std::int64_t, std::string> values;
   while (peek().kind == Token::Kind::Number) {
     const std::int64_t v = readInteger("a value");
     values[v] = expect(Token::Kind::String, "its description").text;
   }
-  endStatement(kw);
-  if (into != nullptr) *into = std::move(values);
+  return values;
 }
 
 void Parser::parseValueTable(const Token& kw) {
   const std::string table_name = name("a value table name").text;
-  auto& table = dbc_.value_tables[table_name];
-  while (peek().kind == Token::Kind::Number) {
-    const std::int64_t v = readInteger("a value");
-    table[v] = expect(Token::Kind::String, "its description").text;
-  }
+  dbc_.value_tables[table_name] = readValueList();
   endStatement(kw);
 }
 
 void Parser::parseSignalValueType(const Token& kw) {
-  const Token id = expect(Token::Kind::Number, "a message id");
-  Message* m = messageById(id, integer(id), "SIG_VALTYPE_");
-  Signal* s = m != nullptr ? signalOf(*m, expect(Token::Kind::Ident, "a signal name"), "SIG_VALTYPE_") : nullptr;
+  Message* m = nullptr;
+  Signal* s = readSignalRef("SIG_VALTYPE_", m);
   if (s == nullptr) return skipRest(kw);
   if (peekPunct(':')) next();
   const Token t = expect(Token::Kind::Number, "the value type (0, 1 or 2)");
@@ -210,9 +218,8 @@ void Parser::parseSignalValueType(const Token& kw) {
 // SG_MUL_VAL_ <id> <signal> <multiplexor> <lo>-<hi>[, <lo>-<hi>]… ;  The lexer reads "3-5" as the
 // numbers 3 and -5.
 void Parser::parseExtendedMultiplexing(const Token& kw) {
-  const Token id = expect(Token::Kind::Number, "a message id");
-  Message* m = messageById(id, integer(id), "SG_MUL_VAL_");
-  Signal* s = m != nullptr ? signalOf(*m, expect(Token::Kind::Ident, "a signal name"), "SG_MUL_VAL_") : nullptr;
+  Message* m = nullptr;
+  Signal* s = readSignalRef("SG_MUL_VAL_", m);
   if (s == nullptr) return skipRest(kw);
   const Token sw = expect(Token::Kind::Ident, "the multiplexor's name");
   if (signalOf(*m, sw, "SG_MUL_VAL_") == nullptr) return skipRest(kw);
