@@ -80,6 +80,17 @@ hil_add_test(hil_campaign_tests
 target_compile_definitions(hil_campaign_tests PRIVATE HILBENCH="$<TARGET_FILE:hilbench>" HIL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(hil_campaign_tests hilbench)
 
+# hil_dbc check lists what it tolerated with file:line:column; --strict refuses it.
+set(HIL_DBC_CORPUS ${CMAKE_CURRENT_SOURCE_DIR}/firmware_iface/dbc)
+add_test(NAME HilDbcCheckListsTolerations COMMAND hil_dbc check ${HIL_DBC_CORPUS}/missing_semicolon.dbc)
+set_tests_properties(HilDbcCheckListsTolerations PROPERTIES LABELS firmware_iface
+  PASS_REGULAR_EXPRESSION "missing_semicolon.dbc:9:1: CM_ statement without its closing ';'.*\\[missing-semicolon\\].*2 tolerated irregularities")
+add_test(NAME HilDbcStrictRefusesTolerations COMMAND hil_dbc check --strict ${HIL_DBC_CORPUS}/missing_semicolon.dbc)
+set_tests_properties(HilDbcStrictRefusesTolerations PROPERTIES LABELS firmware_iface WILL_FAIL TRUE)
+add_test(NAME HilDbcStrictNamesTheFirstToleration COMMAND hil_dbc check --strict ${HIL_DBC_CORPUS}/missing_semicolon.dbc)
+set_tests_properties(HilDbcStrictNamesTheFirstToleration PROPERTIES LABELS firmware_iface
+  PASS_REGULAR_EXPRESSION "missing_semicolon.dbc:9:1: .*missing-semicolon; an error with --strict")
+
 add_test(NAME ArchitectureDependenciesPointOneWay
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/architecture_check.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(ArchitectureDependenciesPointOneWay PROPERTIES LABELS architecture)
@@ -103,6 +114,8 @@ hil_external_test(CanUtilsLog2ascConvertsTheLog
   /usr/bin/python3 ${HIL_EXT}/check_log2asc.py ${HIL_EXT_OUT}/frames.wall.log ${HIL_EXT_OUT}/frames.jsonl)
 hil_external_test(CandiedDecodesLikeTheCodec
   node ${HIL_EXT}/check_candied.mjs ${PROJECT_SOURCE_DIR}/firmware_iface/robot.dbc ${HIL_EXT_OUT}/frames.jsonl)
+hil_external_test(CandiedDecodesTheDbcCorpusLikeTheCodec
+  node ${HIL_EXT}/check_candied.mjs --corpus ${CMAKE_CURRENT_SOURCE_DIR}/firmware_iface/dbc $<TARGET_FILE:hil_dbc>)
 hil_external_test(PythonCanSlcanExchangesFramesBothWays
   ${HIL_EXT}/check_python_can_slcan.sh $<TARGET_FILE:hil_link_echo>)
 
