@@ -8,3 +8,4 @@ hil_add_program(hil_perf_bench SOURCES bench_loop_bench.cpp
   DEPS hil::bench hil::firmware_link benchmark::benchmark)
 target_compile_definitions(hil_perf_bench PRIVATE HIL_FW_HOST="$<TARGET_FILE:hil_fw_host>")
 add_dependencies(hil_perf_bench hil_fw_host)
+hil_add_program(hil_perf_dbc SOURCES dbc_parse_bench.cpp DEPS hil::firmware_iface benchmark::benchmark)
