@@ -18,6 +18,9 @@ hil_add_module(fwif_dbc
     dbc.cpp
     dbc_lexer.cpp
     dbc_parser.cpp
+    dbc_parser_checks.cpp
+    dbc_parser_sections.cpp
+    dbc_writer.cpp
     frame_log.cpp
     pcapng_writer.cpp
     signal_codec.cpp
