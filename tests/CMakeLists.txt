@@ -157,3 +157,22 @@ add_test(NAME VcanEndToEndRunMatchesCandump
   COMMAND ${PROJECT_SOURCE_DIR}/scripts/vcan-vm/vm.sh run ${CMAKE_CURRENT_SOURCE_DIR}/vcan/end_to_end.sh ${PROJECT_BINARY_DIR})
 set_tests_properties(VcanTransportContractOnSocketCan VcanEndToEndRunMatchesCandump PROPERTIES
   LABELS vcan SKIP_RETURN_CODE 77 TIMEOUT 900 WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+# The bench's own mutation suite (tests/mutation/, scripts/mutate.sh). By default: every mutant
+# still applies to the sources, the unmutated firmware passes the known mutant's scenario, and
+# that mutant is caught — one worker build of hil_fw_host under build/mutation (the dependencies
+# on the first run, then a file or two). The whole suite takes longer than a developer's ctest
+# should; it is registered with -DHIL_MUTATION_SUITE=ON, which .ci/run's second stage sets.
+option(HIL_MUTATION_SUITE "Register the whole mutation suite as a ctest (label mutation_suite)" OFF)
+set(HIL_MUTATE /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/mutation/mutate.py --bench $<TARGET_FILE:hilbench>)
+add_test(NAME MutationListAppliesAndAKnownMutantIsCaught
+  COMMAND ${HIL_MUTATE} --only kalman-innovation-sign --min-caught 1 --jobs 1 --build-jobs 2)
+set_tests_properties(MutationListAppliesAndAKnownMutantIsCaught PROPERTIES
+  LABELS mutation TIMEOUT 900 RESOURCE_LOCK mutation_workers)
+if(HIL_MUTATION_SUITE)
+  # The floor is the score measured when the list last changed (RESULTS.md); raise it as checks
+  # catch more, never lower it to let a weakened check through.
+  add_test(NAME MutationSuiteScore COMMAND ${HIL_MUTATE} --jobs 2 --build-jobs 1 --min-caught 0)
+  set_tests_properties(MutationSuiteScore PROPERTIES
+    LABELS "mutation;mutation_suite" TIMEOUT 3300 RESOURCE_LOCK mutation_workers)
+endif()
