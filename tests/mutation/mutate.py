@@ -165,7 +165,7 @@ class Worker:
 
 
 def run_bench(bench, host, scenario, seed, out, timeout):
-    """One hilbench run; returns (verdict, failed checks, note)."""
+    """One hilbench run; returns (verdict, failed checks, note, hash of frames.log)."""
     if out.exists():
         shutil.rmtree(out)
     out.mkdir(parents=True)
@@ -174,20 +174,24 @@ def run_bench(bench, host, scenario, seed, out, timeout):
     try:
         r = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)
     except subprocess.TimeoutExpired:
-        return "timeout", [], f"no result within {timeout} s"
+        return "timeout", [], f"no result within {timeout} s", ""
     report = out / "report.json"
     if r.returncode not in (0, 1) or not report.is_file():
-        return "error", [], f"hilbench exit {r.returncode}: {(r.stderr or r.stdout).strip()[-300:]}"
+        return "error", [], f"hilbench exit {r.returncode}: {(r.stderr or r.stdout).strip()[-300:]}", ""
     data = json.loads(report.read_text())
     failed = [c["name"] for c in data.get("checks", []) if not c.get("passed")]
-    return data["verdict"], failed, data.get("reason", "")
+    frames = out / "frames.log"
+    frames_hash = hashlib.sha256(frames.read_bytes()).hexdigest() if frames.is_file() else ""
+    return data["verdict"], failed, data.get("reason", ""), frames_hash
 
 
-def judge(mu, verdict, failed):
-    """(caught by the intended check?, the line's text)."""
+def judge(mu, verdict, failed, identical):
+    """(caught by the intended check?, the line's text). `identical`: the run's frames.log equals
+    the unmutated run's, i.e. the scenario never reached the mutated code (or the mutant is
+    equivalent there): no check could have caught it, which a new scenario, not a check, fixes."""
     exp = mu["expect"]
     if verdict == "pass":
-        return False, "MISSED"
+        return False, "MISSED (frames identical to the unmutated run)" if identical else "MISSED"
     if verdict in ("hang", "crash"):
         if exp == "verdict":
             return True, f"caught by verdict ({verdict})"
@@ -246,7 +250,7 @@ def main():
     work.mkdir(parents=True, exist_ok=True)
     files = source_files(SOURCE)
     # What a result depends on: the firmware, the scenarios (and extends), the bench binary.
-    inputs = [SOURCE / p for p in files if p.startswith(("firmware/", "bench/scenarios/", "tests/mutation/")) and p.endswith((".cpp", ".hpp", ".inc", ".yaml", "CMakeLists.txt"))]
+    inputs = [SOURCE / p for p in files if p.startswith(("firmware/", "bench/scenarios/", "tests/mutation/")) and p.endswith((".cpp", ".hpp", ".inc", ".yaml", ".py", "CMakeLists.txt"))]
     base_key = digest(inputs + [bench])
     cache_path = work / "results.json"
     cache = {} if args.fresh or not cache_path.is_file() else json.loads(cache_path.read_text())
@@ -284,10 +288,10 @@ def main():
     def baseline(b):
         w = pool.get()
         try:
-            verdict, failed, note = run_bench(bench, w.host, b[0], b[1], work / "baseline" / f"{pathlib.Path(b[0]).stem}-{b[1]}", args.run_timeout)
+            verdict, failed, note, frames = run_bench(bench, w.host, b[0], b[1], work / "baseline" / f"{pathlib.Path(b[0]).stem}-{b[1]}", args.run_timeout)
         finally:
             pool.put(w)
-        remember(f"baseline {b[0]} {b[1]}", {"key": base_key, "verdict": verdict, "failed": failed, "note": note})
+        remember(f"baseline {b[0]} {b[1]}", {"key": base_key, "verdict": verdict, "failed": failed, "note": note, "frames": frames})
 
     with concurrent.futures.ThreadPoolExecutor(max(1, len(workers))) as ex:
         list(ex.map(baseline, todo_base))
@@ -312,8 +316,9 @@ def main():
             if err:
                 result = {"caught": False, "line": f"ERROR: {err}"}
             else:
-                verdict, failed, note = run_bench(bench, w.host, mu["scenario"], mu["seed"], work / "runs" / mu["id"], args.run_timeout)
-                caught, line = judge(mu, verdict, failed)
+                verdict, failed, note, frames = run_bench(bench, w.host, mu["scenario"], mu["seed"], work / "runs" / mu["id"], args.run_timeout)
+                identical = frames != "" and frames == cache[f"baseline {mu['scenario']} {mu['seed']}"]["frames"]
+                caught, line = judge(mu, verdict, failed, identical)
                 result = {"caught": caught, "line": line, "verdict": verdict, "failed": failed, "note": note}
         finally:
             path.write_text(original)  # its next build recompiles it unmutated
