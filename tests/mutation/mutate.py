@@ -249,8 +249,11 @@ def main():
     work = pathlib.Path(args.work).resolve() if args.work else bench.parent.parent / "mutation"
     work.mkdir(parents=True, exist_ok=True)
     files = source_files(SOURCE)
-    # What a result depends on: the firmware, the scenarios (and extends), the bench binary.
-    inputs = [SOURCE / p for p in files if p.startswith(("firmware/", "bench/scenarios/", "tests/mutation/")) and p.endswith((".cpp", ".hpp", ".inc", ".yaml", ".py", "CMakeLists.txt"))]
+    # What a result depends on: what hil_fw_host is built from, the scenarios (and what they
+    # extend), this runner, the bench binary. The list itself is in each mutant's own key.
+    built_from = ("firmware/", "firmware_iface/", "common/", "cmake/", "bench/scenarios/", "tests/mutation/")
+    inputs = [SOURCE / p for p in files if (p.startswith(built_from) or p == "CMakeLists.txt")
+              and p.endswith((".cpp", ".hpp", ".h", ".inc", ".dbc", ".yaml", ".py", ".cmake", "CMakeLists.txt"))]
     base_key = digest(inputs + [bench])
     cache_path = work / "results.json"
     cache = {} if args.fresh or not cache_path.is_file() else json.loads(cache_path.read_text())
