@@ -3,14 +3,13 @@
 namespace hil::bench {
 
 void keepReport(const DecodedFrame& d, SimTime t, FirmwareState& state) {
-  switch (d.group) {
-    case fwif::Group::FwState:
-      if (!state.state || (*state.state)[0] != d.values[0]) state.state_since = t;
-      state.state = d.values;
-      break;
-    case fwif::Group::PoseEst: state.pose = d.values; break;
-    case fwif::Group::LoopTiming: state.loop_timing = d.values; break;
-    default: break;
+  if (const auto s = d.as<fwif::views::FwState>()) {
+    if (!state.state || state.state->state != s->state) state.state_since = t;
+    state.state = s;
+  } else if (const auto p = d.as<fwif::views::PoseEst>()) {
+    state.pose = p;
+  } else if (const auto l = d.as<fwif::views::LoopTiming>()) {
+    state.loop_timing = l;
   }
 }
 
@@ -35,18 +34,14 @@ void decodeFirmwareFrames(std::span<const fwif::CanFrame> frames, SimTime t, con
 void applyFirmwareCommands(std::span<const DecodedFrame> frames, SimTime t, plant::Plant& plant, FirmwareState& state,
                            const faults::Boundaries& at) {
   for (const DecodedFrame& d : frames) {
-    const fwif::GroupValues& v = d.values;
-    switch (d.group) {
-      case fwif::Group::WheelCmd:
-        plant.commandWheels(at.wheels({v[0], v[1]}), t);
-        ++state.wheel_commands;
-        break;
-      case fwif::Group::MechCmd:
-        plant.commandMechanisms(at.mechanisms({v[0] != 0.0, v[1] != 0.0, v[2] != 0.0, v[3] != 0.0}));
-        ++state.mech_commands;
-        break;
-      case fwif::Group::FwState: case fwif::Group::PoseEst: case fwif::Group::LoopTiming: break;  // reports: decodeFirmwareFrames
-      default: ++state.unknown_frames; break;  // a bench→firmware group coming back
+    if (const auto w = d.as<fwif::views::WheelCmd>()) {
+      plant.commandWheels(at.wheels({w->left_rpm, w->right_rpm}), t);
+      ++state.wheel_commands;
+    } else if (const auto m = d.as<fwif::views::MechCmd>()) {
+      plant.commandMechanisms(at.mechanisms({m->brush, m->turntable, m->feed, m->serve_wheel}));
+      ++state.mech_commands;
+    } else if (d.group != fwif::Group::FwState && d.group != fwif::Group::PoseEst && d.group != fwif::Group::LoopTiming) {
+      ++state.unknown_frames;  // not a firmware report either: a bench→firmware group coming back, a STEP_DONE
     }
   }
 }

@@ -8,8 +8,10 @@ namespace {
 
 // BENCH_CONTROL Reset, what a firmware-reset fault sends.
 fwif::CanFrame resetFrame(const fwif::Catalogue& catalogue) {
+  fwif::views::BenchControl reset;
+  reset.command = fwif::views::BenchControl::Command::Reset;
   fwif::CanFrame f;
-  catalogue.encode(fwif::Group::BenchControl, {3.0, 0.0}, f);  // Command 3 = Reset
+  catalogue.encode(reset.kGroup, reset.values(), f);
   return f;
 }
 

@@ -26,10 +26,6 @@ struct PlantDef;
 
 namespace hil::bench {
 
-// FW_STATE.State values (robot.dbc's value table) the checks and the run loop look for.
-inline constexpr double kStateScan = 2.0;
-inline constexpr double kStateStandby = 7.0;
-
 struct Evidence {
   SimTime t;
   std::string what;   // "interval 8.000 ms", "serve started 2.31 m from the clearing point"
@@ -61,7 +57,8 @@ inline constexpr std::size_t kMaxEvidence = 10;
 
 // True for a MECH_CMD that runs the serve mechanism (feed rod or serve wheel).
 inline bool servingCommand(const DecodedFrame& d) {
-  return d.group == fwif::Group::MechCmd && (d.values[2] != 0.0 || d.values[3] != 0.0);
+  const auto m = d.as<fwif::views::MechCmd>();
+  return m && (m->feed || m->serve_wheel);
 }
 
 // The q-quantile (0..1) of ascending microsecond values, in milliseconds; 0 when there are none.

@@ -26,8 +26,9 @@ class CommandCheck final : public Check {
 
   void observe(const Observation& o) override {
     for (const DecodedFrame& d : o.from_firmware) {
-      if (d.group != fwif::Group::WheelCmd) continue;
-      const double l = d.values[0], r = d.values[1];
+      const auto cmd = d.as<fwif::views::WheelCmd>();
+      if (!cmd) continue;
+      const double l = cmd->left_rpm, r = cmd->right_rpm;
       ++count_;
       char b[128];
       if (!std::isfinite(l) || !std::isfinite(r)) {

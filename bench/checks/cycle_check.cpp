@@ -85,7 +85,7 @@ class CycleCheck final : public Check {
   };
 
   void heartbeat(SimTime t, const DecodedFrame& d) {
-    const int beat = static_cast<int>(std::lround(d.values[1]));
+    const int beat = static_cast<int>(std::lround(fwif::views::FwState::from(d.values).heartbeat));
     if (have_beat_) {
       if (beat != (last_beat_ + 1) % 256) fail(r_, t, "heartbeat " + std::to_string(last_beat_) + " -> " + std::to_string(beat), d.frame);
       max_beat_gap_ = std::max(max_beat_gap_, t - last_beat_t_);

@@ -22,12 +22,13 @@ class EstimatorCheck final : public Check {
   }
 
   void observe(const Observation& o) override {
-    const bool booted = o.firmware.state && (*o.firmware.state)[0] >= kStateScan;  // Scan or later
+    const bool booted = o.firmware.state && o.firmware.state->state >= FirmwareState::State::Scan;  // Scan or later
     for (const DecodedFrame& d : o.from_firmware) {
-      if (d.group != fwif::Group::PoseEst || !booted) continue;
-      const Eigen::Vector2d est{d.values[0], d.values[1]};
+      const auto pose = d.as<fwif::views::PoseEst>();
+      if (!pose || !booted) continue;
+      const Eigen::Vector2d est{pose->x, pose->y};
       const double e = (est - o.truth.chassis.pose.position).norm();
-      const double h = std::fabs(std::remainder(d.values[2] - o.truth.chassis.pose.heading, 2.0 * kPi));
+      const double h = std::fabs(std::remainder(pose->heading - o.truth.chassis.pose.heading, 2.0 * kPi));
       sum_ += e;
       ++n_;
       heading_max_ = std::fmax(heading_max_, h);

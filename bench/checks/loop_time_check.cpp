@@ -19,9 +19,10 @@ class LoopTimeCheck final : public Check {
 
   void observe(const Observation& o) override {
     for (const DecodedFrame& d : o.from_firmware) {
-      if (d.group != fwif::Group::LoopTiming) continue;
+      const auto timing = d.as<fwif::views::LoopTiming>();
+      if (!timing) continue;
       ++reports_;
-      const int max_us = static_cast<int>(std::lround(d.values[1])), overruns = static_cast<int>(std::lround(d.values[2]));
+      const int max_us = static_cast<int>(std::lround(timing->max_us)), overruns = static_cast<int>(std::lround(timing->overruns));
       if (max_us > peak_) peak_ = max_us;
       overruns_ = overruns;
       if (max_us > def_.max_us && !slow_flagged_) {

@@ -31,7 +31,7 @@ class SafetyCheck final : public Check {
         fail(r_, e.time, b);
       }
     }
-    if (o.firmware.state && (*o.firmware.state)[0] == kStateStandby) standby_since_ = o.firmware.state_since;
+    if (o.firmware.in(FirmwareState::State::Standby)) standby_since_ = o.firmware.state_since;
     else standby_since_.reset();
     if (standby_since_ && o.t - *standby_since_ >= def_.settle) {
       const double v = o.truth.chassis.velocity.norm();

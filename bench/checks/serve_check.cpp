@@ -28,8 +28,9 @@ class ServeCheck final : public Check {
 
   void observe(const Observation& o) override {
     for (const DecodedFrame& d : o.from_firmware) {
-      if (d.group != fwif::Group::MechCmd) continue;
-      const bool brush = d.values[0] != 0.0, feed = d.values[2] != 0.0, wheel = d.values[3] != 0.0;
+      const auto mech = d.as<fwif::views::MechCmd>();
+      if (!mech) continue;
+      const bool brush = mech->brush, feed = mech->feed, wheel = mech->serve_wheel;
       feed_ = feed;
       if ((feed || wheel) && !serving_) start(o, d);
       else if (!feed && !wheel && serving_) stop(o, d);

@@ -21,7 +21,7 @@ void TrajectoryTap::observe(const Observation& o) {
   if (o.t >= next_sample_) {
     next_sample_ = o.t + SimTime::ms(100);
     tr_.truth.push_back(o.truth.chassis.pose.position);
-    if (o.firmware.pose) tr_.estimate.push_back({(*o.firmware.pose)[0], (*o.firmware.pose)[1]});
+    if (o.firmware.pose) tr_.estimate.push_back({o.firmware.pose->x, o.firmware.pose->y});
   }
   for (; windows_seen_ < windows_.size(); ++windows_seen_) tr_.fault_starts.push_back(o.truth.chassis.pose.position);
 }

@@ -121,10 +121,10 @@ TEST(ClosedLoop, ReferenceFirmwaresPoseEstimateFollowsTheTruth) {
     if (k <= 20 || !loop.firmware().pose) continue;
     const auto& pose = *loop.firmware().pose;
     const auto& truth = loop.plant().truth().chassis.pose;
-    const double e = std::hypot(pose[0] - truth.position.x(), pose[1] - truth.position.y());
+    const double e = std::hypot(pose.x - truth.position.x(), pose.y - truth.position.y());
     sum += e;
     worst = std::max(worst, e);
-    worst_heading = std::max(worst_heading, std::abs(std::remainder(pose[2] - truth.heading, 2.0 * kPi)));
+    worst_heading = std::max(worst_heading, std::abs(std::remainder(pose.heading - truth.heading, 2.0 * kPi)));
     ++n;
   }
   const double mean = sum / n;
@@ -152,7 +152,7 @@ TEST(HostFirmware, HandshakesOverUnixRunsLockstepAndExitsCleanlyOnSigterm) {
   EXPECT_GE(loop.lastReached(), SimTime::seconds(4.99));
   EXPECT_GE(loop.firmware().wheel_commands, 999u);
   ASSERT_TRUE(loop.firmware().state.has_value());
-  EXPECT_EQ((*loop.firmware().state)[0], 2.0);  // Scan: booted and looking around
+  EXPECT_TRUE(loop.firmware().in(FirmwareState::State::Scan));  // booted and looking around
   host.child.signal(SIGTERM);
   EXPECT_EQ(host.child.wait(5s), 0) << host.child.stderrText();
   EXPECT_NE(host.child.stderrText().find("cycles"), std::string::npos);
