@@ -208,6 +208,9 @@ add_test(NAME VcanEndToEndRunMatchesCandump
   COMMAND ${PROJECT_SOURCE_DIR}/scripts/vcan-vm/vm.sh run ${CMAKE_CURRENT_SOURCE_DIR}/vcan/end_to_end.sh ${PROJECT_BINARY_DIR})
 set_tests_properties(VcanTransportContractOnSocketCan VcanEndToEndRunMatchesCandump PROPERTIES
   LABELS vcan SKIP_RETURN_CODE 77 TIMEOUT 900 WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+# The emulated VM (TCG) competes with every other test for the two cores; run alone, its candump
+# keeps up with the bus (it lost frames beside the mutation suite's build).
+set_tests_properties(VcanEndToEndRunMatchesCandump PROPERTIES RUN_SERIAL TRUE)
 
 # The bench's own mutation suite (tests/mutation/, scripts/mutate.sh). By default: every mutant
 # still applies to the sources, the unmutated firmware passes the known mutant's scenario, and

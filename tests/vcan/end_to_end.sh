@@ -5,7 +5,9 @@
 set -u
 build=$1
 out=$(mktemp -d)
-candump -L vcan0 > "$out/candump.log" &
+# A large receive buffer (SO_RCVBUFFORCE as root): on a loaded host the VM's candump falls
+# behind the bench, and the kernel would drop what its default 208 KiB buffer cannot hold.
+candump -L -r 33554432 vcan0 > "$out/candump.log" &
 dump=$!
 sleep 0.5
 "$build/tools/hilbench" run bench/scenarios/smoke.yaml --duration "15 s" --quiet --out "$out/run" \
