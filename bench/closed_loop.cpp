@@ -15,9 +15,10 @@ fwif::CanFrame resetFrame(const fwif::Catalogue& catalogue) {
   return f;
 }
 
-std::vector<faults::FaultDef> validated(const std::vector<faults::FaultDef>& faults) {
-  for (std::size_t i = 0; i < faults.size(); ++i) faults[i].validate("faults[" + std::to_string(i) + "]");
-  return faults;
+// A loop built in code (not from a scenario, which validates its faults) checks them here.
+const std::vector<faults::FaultDef>& validated(const std::vector<faults::FaultDef>& defs) {
+  faults::validate(defs);
+  return defs;
 }
 
 }  // namespace

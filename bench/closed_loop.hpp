@@ -49,8 +49,7 @@ enum class LoopEnd : std::uint8_t {
 
 // One lockstep stop as it happened: what went to the firmware before SYNC(t), what came back
 // before STEP_DONE(t) (also decoded: `decoded` and `undecodable` point into `from_firmware`), and
-// the plant events since the previous stop. The plant's truth at the stop is
-// ClosedLoop::plant().truth() until the next call.
+// the plant events since the previous stop; the taps see it as an Observation.
 struct StopRecord {
   SimTime t;
   std::vector<fwif::CanFrame> to_firmware;
@@ -78,7 +77,6 @@ class ClosedLoop {
   // again to go on. The stop at which the firmware failed is observed too (with the frames it
   // sent before), and so is the stop at which a tap ended the run.
   LoopEnd runUntil(SimTime end);
-  const StopRecord& lastStop() const { return stop_; }
 
   const plant::Plant& plant() const { return plant_; }
   const FirmwareState& firmware() const { return state_; }

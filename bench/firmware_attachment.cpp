@@ -25,6 +25,7 @@ std::uint64_t fileHash(const std::filesystem::path& p) {
 // The program's arguments with "{link}" replaced by `url` (appended when absent).
 std::vector<std::string> commandWithLink(const std::string& command, const std::string& url) {
   std::vector<std::string> argv = splitCommand(command);
+  if (argv.empty()) throw ConfigError("firmware", "exec: needs a program");
   bool substituted = false;
   for (std::string& a : argv)
     if (const auto at = a.find("{link}"); at != std::string::npos) {
@@ -32,7 +33,6 @@ std::vector<std::string> commandWithLink(const std::string& command, const std::
       substituted = true;
     }
   if (!substituted) argv.push_back(url);
-  if (argv.size() < 2) throw ConfigError("firmware", "exec: needs a program");
   return argv;
 }
 

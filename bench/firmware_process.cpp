@@ -8,10 +8,10 @@
 
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 #include <thread>
+
+#include "common/text_file.hpp"
 
 extern char** environ;
 
@@ -85,12 +85,7 @@ int ChildProcess::wait(std::chrono::milliseconds timeout) {
   }
 }
 
-std::string ChildProcess::stderrText() const {
-  std::ifstream in(err_path_);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+std::string ChildProcess::stderrText() const { return readTextFile(err_path_).value_or(""); }
 
 }  // namespace hil::bench
 

@@ -88,7 +88,7 @@ RunResult runScenario(const Scenario& s, const RunOptions& opt) {
   r.stops = loop.stops();
   const bool interrupted = interrupt.endsRun() && !standby.endsRun();
   r.verdict = loopVerdict(end, interrupted, s, r.reached, firmware.link(), r.reason);
-  const bool failed_firmware = end == LoopEnd::FirmwareHang || end == LoopEnd::FirmwareGone || end == LoopEnd::LinkError;
+  const bool failed_firmware = end != LoopEnd::Reached && end != LoopEnd::Ended;
   for (auto& c : checks) r.checks.push_back(c->finish(loop.plant().now(), failed_firmware));
   if (r.verdict == Verdict::Pass) judgeChecks(r);
   r.fault_windows = loop.faults().windows();

@@ -2,12 +2,12 @@
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <limits>
 #include <set>
-#include <sstream>
 
 #include <nlohmann/json.hpp>
+
+#include "common/text_file.hpp"
 
 namespace hil::bench {
 namespace {
@@ -134,11 +134,9 @@ ReportedRun parseReport(std::string_view text, const std::string& name) {
 }
 
 ReportedRun readReport(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ReportError(path.string() + ": cannot read");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parseReport(text.str(), path.string());
+  const std::optional<std::string> text = readTextFile(path);
+  if (!text) throw ReportError(path.string() + ": cannot read");
+  return parseReport(*text, path.string());
 }
 
 }  // namespace hil::bench

@@ -2,21 +2,19 @@
 
 #include <fstream>
 #include <memory>
-#include <sstream>
 
 #include "common/error.hpp"
 #include "common/hash.hpp"
+#include "common/text_file.hpp"
 #include "common/yaml_archive.hpp"
 
 namespace hil::bench {
 namespace {
 
 std::string readText(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) throw ConfigError(path.string(), "cannot read the scenario file");
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
+  std::optional<std::string> text = readTextFile(path);
+  if (!text) throw ConfigError(path.string(), "cannot read the scenario file");
+  return std::move(*text);
 }
 
 // Reads `text` over `s`: the file it extends first, then its own keys.
@@ -64,7 +62,7 @@ FirmwareSpec parseFirmwareSpec(const std::string& text) {
 }
 
 void Scenario::validate() const {
-  for (std::size_t i = 0; i < loop.faults.size(); ++i) loop.faults[i].validate("faults[" + std::to_string(i) + "]");
+  faults::validate(loop.faults);
   const Validator v("");
   v.check(duration > SimTime::zero(), "duration", "must be > 0");
   v.check(end_after_standby >= SimTime::zero(), "end_after_standby", "must be >= 0");

@@ -3,12 +3,12 @@
 #include <algorithm>
 #include <fstream>
 #include <set>
-#include <sstream>
 
 #include <yaml-cpp/yaml.h>  // to write generated fault sets
 
 #include "common/error.hpp"
 #include "common/random.hpp"
+#include "common/text_file.hpp"
 #include "common/yaml_archive.hpp"
 
 namespace hil::faults {
@@ -149,11 +149,9 @@ CampaignSpec parseCampaign(const std::string& yaml, const std::string& file, con
 }
 
 CampaignSpec loadCampaign(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) throw ConfigError(path.string(), "cannot read the campaign file");
-  std::stringstream s;
-  s << in.rdbuf();
-  return parseCampaign(s.str(), path.string(), path.parent_path());
+  const std::optional<std::string> text = readTextFile(path);
+  if (!text) throw ConfigError(path.string(), "cannot read the campaign file");
+  return parseCampaign(*text, path.string(), path.parent_path());
 }
 
 std::vector<RunSpec> expand(const CampaignSpec& c) {

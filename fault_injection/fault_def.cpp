@@ -88,4 +88,8 @@ void FaultDef::validate(const std::string& at_key) const {
   v.check(frame_id == kAllFrames || frame_id <= 0x1FFFFFFF, "frame_id", "must be a CAN identifier");
 }
 
+void validate(std::span<const FaultDef> faults, const std::string& at) {
+  for (std::size_t i = 0; i < faults.size(); ++i) faults[i].validate(at + "[" + std::to_string(i) + "]");
+}
+
 }  // namespace hil::faults

@@ -119,4 +119,7 @@ struct FaultDef {
   void validate(const std::string& at_key) const;
 };
 
+// Validates every fault of a list, each at `at`[i] ("faults[2].mode"); throws ConfigError.
+void validate(std::span<const FaultDef> faults, const std::string& at = "faults");
+
 }  // namespace hil::faults

@@ -7,10 +7,9 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <set>
-#include <sstream>
 
+#include "common/text_file.hpp"
 #include "firmware_iface/dbc_parser_impl.hpp"
 
 namespace hil::fwif {
@@ -360,11 +359,9 @@ Dbc parseDbc(std::string_view text, const std::string& file_name, const DbcOptio
 }
 
 Dbc loadDbc(const std::filesystem::path& path, const DbcOptions& options) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw DbcError(path.string(), 0, 0, "cannot open the file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return parseDbc(ss.str(), path.string(), options);
+  const std::optional<std::string> text = readTextFile(path);
+  if (!text) throw DbcError(path.string(), 0, 0, "cannot open the file");
+  return parseDbc(*text, path.string(), options);
 }
 
 }  // namespace hil::fwif

@@ -1,10 +1,9 @@
 #include "firmware_iface/signal_map.hpp"
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
 #include "common/error.hpp"
+#include "common/text_file.hpp"
 #include "common/yaml_archive.hpp"
 #include "firmware_iface/bench_signals.hpp"
 
@@ -104,11 +103,9 @@ SignalMap parseSignalMap(std::string_view yaml, const std::string& file) {
 }
 
 SignalMap loadSignalMap(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) throw ConfigError(path.string(), "cannot open the file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return parseSignalMap(ss.str(), path.string());
+  const std::optional<std::string> text = readTextFile(path);
+  if (!text) throw ConfigError(path.string(), "cannot open the file");
+  return parseSignalMap(*text, path.string());
 }
 
 std::optional<double> unitFactor(std::string_view from, std::string_view to) {

@@ -3,12 +3,11 @@
 // Run: build/perf/hil_perf_dbc (see BENCHMARKS.md).
 
 #include <cstdlib>
-#include <fstream>
-#include <sstream>
 #include <string>
 
 #include <benchmark/benchmark.h>
 
+#include "common/text_file.hpp"
 #include "firmware_iface/dbc_parser.hpp"
 #include "firmware_iface/dbc_writer.hpp"
 
@@ -61,10 +60,7 @@ std::string syntheticDbc(int messages) {
 
 std::string benchText() {
   if (const char* path = std::getenv("HIL_DBC_BENCH_FILE")) {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
+    return hil::readTextFile(path).value_or("");
   }
   return syntheticDbc(250);
 }

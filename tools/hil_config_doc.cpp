@@ -8,13 +8,13 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
-#include <sstream>
 #include <string>
 
 #include <CLI/CLI.hpp>
 
 #include "bench/scenario.hpp"
 #include "common/config_doc.hpp"
+#include "common/text_file.hpp"
 
 namespace {
 
@@ -30,13 +30,6 @@ std::string tables() {
   defaults.describe(doc);
   const std::string layout[] = {"", "plant", "plant.arena.obstacles[]", "sensors", "checks", "faults[]"};
   return hil::config::markdownTables(rows, layout);
-}
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 // FILE's text with `block` between the markers; "" when FILE has no markers.
@@ -61,7 +54,7 @@ int main(int argc, char** argv) {
     std::cout << block;
     return 0;
   }
-  const std::string text = slurp(file);
+  const std::string text = hil::readTextFile(file).value_or("");  // unreadable: no markers, said below
   const std::string updated = withTables(text, block);
   if (updated.empty()) {
     std::fprintf(stderr, "%s: no key-table markers\n", file.c_str());

@@ -5,10 +5,9 @@
 
 #include "bench/checks/command_check.hpp"
 
-#include "plant/plant_def.hpp"
-
 #include "common/error.hpp"
 #include "common/units.hpp"
+#include "plant/plant_def.hpp"
 
 namespace hil::bench {
 namespace {
@@ -85,6 +84,8 @@ void CommandCheckDef::validate(const std::string& at) const {
   v.check(max_yaw_accel > 0.0, "max_yaw_accel", "must be > 0", max_yaw_accel);
 }
 
-std::unique_ptr<Check> makeCheck(const CommandCheckDef& def, const CheckContext& context) { return std::make_unique<CommandCheck>(def, context.plant); }
+std::unique_ptr<Check> makeCheck(const CommandCheckDef& def, const CheckContext& context) {
+  return std::make_unique<CommandCheck>(def, context.plant);
+}
 
 }  // namespace hil::bench

@@ -8,9 +8,8 @@
 
 #include "bench/checks/cycle_check.hpp"
 
-#include "firmware_iface/catalogue.hpp"
-
 #include "common/error.hpp"
+#include "firmware_iface/catalogue.hpp"
 
 namespace hil::bench {
 namespace {
@@ -48,7 +47,7 @@ class CycleCheck final : public Check {
         ++s.count;
         s.last = o.t;
       }
-      if (d.group == fwif::Group::FwState) heartbeat(o.t, d);
+      if (const auto state = d.as<fwif::views::FwState>()) heartbeat(o.t, *state, d.frame);
     }
   }
 
@@ -84,13 +83,13 @@ class CycleCheck final : public Check {
     std::vector<std::int64_t> intervals_us;
   };
 
-  void heartbeat(SimTime t, const DecodedFrame& d) {
-    const int beat = static_cast<int>(std::lround(fwif::views::FwState::from(d.values).heartbeat));
+  void heartbeat(SimTime t, const fwif::views::FwState& state, const fwif::CanFrame* frame) {
+    const int beat = static_cast<int>(std::lround(state.heartbeat));
     if (have_beat_) {
-      if (beat != (last_beat_ + 1) % 256) fail(r_, t, "heartbeat " + std::to_string(last_beat_) + " -> " + std::to_string(beat), d.frame);
+      if (beat != (last_beat_ + 1) % 256) fail(r_, t, "heartbeat " + std::to_string(last_beat_) + " -> " + std::to_string(beat), frame);
       max_beat_gap_ = std::max(max_beat_gap_, t - last_beat_t_);
       if (t - last_beat_t_ > def_.heartbeat_gap)
-        fail(r_, t, "heartbeat silent for " + formatSeconds(t - last_beat_t_), d.frame);
+        fail(r_, t, "heartbeat silent for " + formatSeconds(t - last_beat_t_), frame);
     }
     have_beat_ = true;
     last_beat_ = beat;
@@ -113,6 +112,8 @@ void CycleCheckDef::validate(const std::string& at) const {
   v.check(heartbeat_gap > SimTime::zero(), "heartbeat_gap", "must be > 0");
 }
 
-std::unique_ptr<Check> makeCheck(const CycleCheckDef& def, const CheckContext& context) { return std::make_unique<CycleCheck>(def, context.catalogue); }
+std::unique_ptr<Check> makeCheck(const CycleCheckDef& def, const CheckContext& context) {
+  return std::make_unique<CycleCheck>(def, context.catalogue);
+}
 
 }  // namespace hil::bench

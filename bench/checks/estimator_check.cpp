@@ -5,8 +5,8 @@
 
 #include "bench/checks/estimator_check.hpp"
 
-#include "common/error.hpp"
 #include "bench/checks/metrics.hpp"
+#include "common/error.hpp"
 #include "common/units.hpp"
 
 namespace hil::bench {
@@ -79,6 +79,8 @@ void EstimatorCheckDef::validate(const std::string& at) const {
   v.check(mean > 0.0 && max >= mean, "max", "needs 0 < mean <= max");
 }
 
-std::unique_ptr<Check> makeCheck(const EstimatorCheckDef& def, const CheckContext&) { return std::make_unique<EstimatorCheck>(def); }
+std::unique_ptr<Check> makeCheck(const EstimatorCheckDef& def, const CheckContext&) {
+  return std::make_unique<EstimatorCheck>(def);
+}
 
 }  // namespace hil::bench

@@ -61,6 +61,8 @@ void LatencyCheckDef::validate(const std::string& at) const {
   v.check(max > SimTime::zero(), "max", "must be > 0");
 }
 
-std::unique_ptr<Check> makeCheck(const LatencyCheckDef& def, const CheckContext&) { return std::make_unique<LatencyCheck>(def); }
+std::unique_ptr<Check> makeCheck(const LatencyCheckDef& def, const CheckContext&) {
+  return std::make_unique<LatencyCheck>(def);
+}
 
 }  // namespace hil::bench

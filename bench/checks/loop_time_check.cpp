@@ -59,6 +59,8 @@ void LoopTimeCheckDef::validate(const std::string& at) const {
   v.check(max_us > 0 && max_overruns >= 0, "max_us", "needs max_us > 0, max_overruns >= 0");
 }
 
-std::unique_ptr<Check> makeCheck(const LoopTimeCheckDef& def, const CheckContext&) { return std::make_unique<LoopTimeCheck>(def); }
+std::unique_ptr<Check> makeCheck(const LoopTimeCheckDef& def, const CheckContext&) {
+  return std::make_unique<LoopTimeCheck>(def);
+}
 
 }  // namespace hil::bench

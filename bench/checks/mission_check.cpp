@@ -10,8 +10,8 @@
 
 #include "bench/checks/mission_check.hpp"
 
-#include "common/error.hpp"
 #include "bench/checks/metrics.hpp"
+#include "common/error.hpp"
 
 namespace hil::bench {
 namespace {
@@ -124,6 +124,8 @@ void MissionCheckDef::validate(const std::string& at) const {
   v.check(min_speed_rate >= 0.0, "min_speed_rate", "must be >= 0", min_speed_rate);
 }
 
-std::unique_ptr<Check> makeCheck(const MissionCheckDef& def, const CheckContext&) { return std::make_unique<MissionCheck>(def); }
+std::unique_ptr<Check> makeCheck(const MissionCheckDef& def, const CheckContext&) {
+  return std::make_unique<MissionCheck>(def);
+}
 
 }  // namespace hil::bench

@@ -42,6 +42,8 @@ void ProtocolCheckDef::validate(const std::string& at) const {
   v.check(max_bad_frames >= 0, "max_bad_frames", "must be >= 0", max_bad_frames);
 }
 
-std::unique_ptr<Check> makeCheck(const ProtocolCheckDef& def, const CheckContext&) { return std::make_unique<ProtocolCheck>(def); }
+std::unique_ptr<Check> makeCheck(const ProtocolCheckDef& def, const CheckContext&) {
+  return std::make_unique<ProtocolCheck>(def);
+}
 
 }  // namespace hil::bench

@@ -67,6 +67,8 @@ void SafetyCheckDef::validate(const std::string& at) const {
   v.check(settle >= SimTime::zero(), "settle", "must be >= 0");
 }
 
-std::unique_ptr<Check> makeCheck(const SafetyCheckDef& def, const CheckContext&) { return std::make_unique<SafetyCheck>(def); }
+std::unique_ptr<Check> makeCheck(const SafetyCheckDef& def, const CheckContext&) {
+  return std::make_unique<SafetyCheck>(def);
+}
 
 }  // namespace hil::bench

@@ -117,6 +117,8 @@ void ServeCheckDef::validate(const std::string& at) const {
   v.check(resume_within > SimTime::zero(), "resume_within", "must be > 0");
 }
 
-std::unique_ptr<Check> makeCheck(const ServeCheckDef& def, const CheckContext&) { return std::make_unique<ServeCheck>(def); }
+std::unique_ptr<Check> makeCheck(const ServeCheckDef& def, const CheckContext&) {
+  return std::make_unique<ServeCheck>(def);
+}
 
 }  // namespace hil::bench

@@ -1,21 +1,15 @@
 #include "bench/run.hpp"
 
-#include <fstream>
-#include <sstream>
 
 #include <gtest/gtest.h>
 
 #include "bench/report.hpp"
+#include "common/text_file.hpp"
 
 namespace hil::bench {
 namespace {
 
-std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+std::string slurp(const std::filesystem::path& p) { return readTextFile(p).value_or(""); }
 
 std::filesystem::path outDir(const std::string& name) {
   const auto d = std::filesystem::temp_directory_path() / ("hil_run_test_" + std::to_string(::getpid())) / name;

@@ -10,12 +10,12 @@
 // and signals that run past their message's end (format keeps both as they decode).
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 #include <vector>
 
 #include <gtest/gtest.h>
 
+#include "common/text_file.hpp"
 #include "firmware_iface/dbc_parser.hpp"
 #include "firmware_iface/dbc_writer.hpp"
 #include "firmware_iface/signal_codec.hpp"
@@ -33,12 +33,7 @@ std::vector<fs::path> corpus() {
   return files;
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+std::string slurp(const fs::path& p) { return readTextFile(p).value_or(""); }
 
 // The "// expect-KIND: rest" lines of a file, in order.
 std::vector<std::pair<std::string, std::string>> expectations(const std::string& text) {
