@@ -15,11 +15,13 @@ hil_add_module(bench
     campaign_report.cpp
     campaign_runner.cpp
     checks/check.cpp
+    checks/collected_route.cpp
     ${CHECK_SOURCES}
     closed_loop.cpp
     firmware_attachment.cpp
     firmware_process.cpp
     outcome.cpp
+    reference_route.cpp
     report.cpp
     run.cpp
     run_report.cpp

@@ -54,7 +54,7 @@ LoopEnd ClosedLoop::runUntil(SimTime end) {
 
 bool ClosedLoop::notifyTaps() {
   const Observation o{stop_.t,         plant_.truth(),    stop_.events, stop_.decoded, stop_.to_firmware,
-                      stop_.undecodable, stop_.from_firmware, state_};
+                      stop_.undecodable, stop_.from_firmware, state_,          wakeup_};
   bool ends = false;
   for (StopTap* tap : taps_) {
     tap->observe(o);

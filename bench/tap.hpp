@@ -25,6 +25,7 @@ struct Observation {
   std::span<const fwif::CanFrame* const> undecodable;  // firmware frames the catalogue could not decode
   std::span<const fwif::CanFrame> received;            // every firmware frame before STEP_DONE(t), as received
   const FirmwareState& firmware;                       // the loop's decoded state after this stop
+  SimTime wakeup = SimTime::max();                     // when the firmware asked to run next (max: not asked)
 };
 
 class StopTap {

@@ -5,6 +5,7 @@ namespace hil::plant {
 std::string_view toString(EventKind kind) {
   switch (kind) {
     case EventKind::BallCaptured: return "ball_captured";
+    case EventKind::BallRefused: return "ball_refused";
     case EventKind::BallStored: return "ball_stored";
     case EventKind::BallFed: return "ball_fed";
     case EventKind::BallLaunched: return "ball_launched";

@@ -22,6 +22,7 @@ struct ContactTarget {
 
 enum class EventKind : std::uint8_t {
   BallCaptured,         // the brush took a ball off the floor
+  BallRefused,          // the running brush met a ball the full storage could not take (once per touch)
   BallStored,           // the ball dropped from the turntable into the track
   BallFed,              // the feed rod pushed the ball from the track into the serve channel
   BallLaunched,         // the friction wheel launched it

@@ -166,11 +166,19 @@ void Plant::updateCollisions(SimTime t_end) {
 }
 
 void Plant::captureBrushedBalls(SimTime t_end) {
+  scratch_refused_.clear();
   if (mech_cmd_.brush)
     for (BallId id : brushed_) {
-      if (!storage_.hasRoom(collector_.inTransit())) break;  // the brush pushes it instead
-      capture(id, t_end);
+      if (storage_.hasRoom(collector_.inTransit())) {
+        capture(id, t_end);
+        continue;
+      }
+      // The brush pushes it instead; reported once per touch, not once per step.
+      scratch_refused_.push_back(id);
+      if (!std::binary_search(refused_.begin(), refused_.end(), id))
+        events_.push_back({.time = t_end, .kind = EventKind::BallRefused, .ball = id, .where = fromB2(balls_[id]->GetPosition())});
     }
+  refused_.swap(scratch_refused_);
   truth_.storage.collector_blocked = !storage_.hasRoom(collector_.inTransit());
 }
 

@@ -104,6 +104,7 @@ class Plant {
   std::vector<PlantEvent> events_;
   std::vector<Touch> touches_;   // chassis against walls/obstacles in the last step
   std::vector<BallId> brushed_;  // balls touching the brush in the last step, by id
+  std::vector<BallId> refused_, scratch_refused_;  // brushed balls a full storage turned away, by id
   std::vector<BallId> scratch_ids_;
   std::vector<LaunchRequest> scratch_launches_;
 };

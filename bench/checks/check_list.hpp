@@ -13,12 +13,15 @@
 #include "bench/checks/loop_time_check.hpp"
 #include "bench/checks/mission_check.hpp"
 #include "bench/checks/protocol_check.hpp"
+#include "bench/checks/route_check.hpp"
 #include "bench/checks/safety_check.hpp"
 #include "bench/checks/serve_check.hpp"
+#include "bench/checks/state_check.hpp"
+#include "bench/checks/storage_check.hpp"
 
 namespace hil::bench {
 
-using ChecksDef = CheckSet<CommandCheckDef, CycleCheckDef, LatencyCheckDef, ServeCheckDef, MissionCheckDef,
+using ChecksDef = CheckSet<CommandCheckDef, CycleCheckDef, LatencyCheckDef, ServeCheckDef, MissionCheckDef, RouteCheckDef, StateCheckDef, StorageCheckDef,
                            EstimatorCheckDef, SafetyCheckDef, LoopTimeCheckDef, ProtocolCheckDef>;
 
 }  // namespace hil::bench

@@ -1,5 +1,5 @@
-// Command validity: every wheel target finite and within the motors' speed, and the angular
-// acceleration implied by successive commands within its budget.
+// Command validity: every wheel target finite and within the motors' speed, and the forward
+// and angular acceleration implied by successive commands within their budgets.
 #include <cmath>
 #include <cstdio>
 
@@ -18,8 +18,8 @@ class CommandCheck final : public Check {
       : def_(def), rpm_to_ms_(2.0 * kPi / 60.0 * plant.chassis.wheel_radius), track_(plant.chassis.track_width) {
     r_.name = "commands";
     char b[160];
-    std::snprintf(b, sizeof b, "wheel targets finite, |rpm| <= %.1f, angular acceleration <= %.2f rad/s^2", def.max_rpm,
-                  def.max_yaw_accel);
+    std::snprintf(b, sizeof b, "wheel targets finite, |rpm| <= %.1f, forward acceleration <= %.2f m/s^2, angular <= %.2f rad/s^2",
+                  def.max_rpm, def.max_accel, def.max_yaw_accel);
     r_.budget = b;
   }
 
@@ -39,16 +39,23 @@ class CommandCheck final : public Check {
         std::snprintf(b, sizeof b, "wheel target %.1f / %.1f rpm beyond %.1f", l, r, def_.max_rpm);
         fail(r_, o.t, b, d.frame);
       }
-      const double omega = (r - l) * rpm_to_ms_ / track_;
+      const double v = 0.5 * (l + r) * rpm_to_ms_, omega = (r - l) * rpm_to_ms_ / track_;
       if (have_last_ && o.t > last_t_) {
-        const double accel = std::fabs(omega - last_omega_) / (o.t - last_t_).toSeconds();
+        const double dt = (o.t - last_t_).toSeconds();
+        const double accel = std::fabs(v - last_v_) / dt, yaw_accel = std::fabs(omega - last_omega_) / dt;
         peak_accel_ = std::fmax(peak_accel_, accel);
-        if (accel > def_.max_yaw_accel) {
-          std::snprintf(b, sizeof b, "angular acceleration %.2f rad/s^2 (omega %.3f -> %.3f rad/s)", accel, last_omega_, omega);
+        peak_yaw_accel_ = std::fmax(peak_yaw_accel_, yaw_accel);
+        if (accel > def_.max_accel) {
+          std::snprintf(b, sizeof b, "forward acceleration %.2f m/s^2 (v %.3f -> %.3f m/s)", accel, last_v_, v);
+          fail(r_, o.t, b, d.frame);
+        }
+        if (yaw_accel > def_.max_yaw_accel) {
+          std::snprintf(b, sizeof b, "angular acceleration %.2f rad/s^2 (omega %.3f -> %.3f rad/s)", yaw_accel, last_omega_, omega);
           fail(r_, o.t, b, d.frame);
         }
       }
       have_last_ = true;
+      last_v_ = v;
       last_omega_ = omega;
       last_t_ = o.t;
     }
@@ -56,13 +63,14 @@ class CommandCheck final : public Check {
 
   CheckResult finish(SimTime, bool) override {
     if (count_ == 0) fail(r_, SimTime::zero(), "no wheel command at all");
-    char b[128];
-    std::snprintf(b, sizeof b, "%llu commands, peak %.1f rpm, peak angular acceleration %.2f rad/s^2",
-                  static_cast<unsigned long long>(count_), peak_rpm_, peak_accel_);
+    char b[200];
+    std::snprintf(b, sizeof b, "%llu commands, peak %.1f rpm, peak forward acceleration %.2f m/s^2, peak angular acceleration %.2f rad/s^2",
+                  static_cast<unsigned long long>(count_), peak_rpm_, peak_accel_, peak_yaw_accel_);
     r_.summary = b;
     r_.metrics["wheel_commands"] = static_cast<double>(count_);
     r_.metrics["peak_rpm"] = peak_rpm_;
-    r_.metrics["peak_yaw_accel"] = peak_accel_;
+    r_.metrics["peak_accel"] = peak_accel_;
+    r_.metrics["peak_yaw_accel"] = peak_yaw_accel_;
     return r_;
   }
 
@@ -72,7 +80,7 @@ class CommandCheck final : public Check {
   CheckResult r_;
   std::uint64_t count_ = 0;
   bool have_last_ = false;
-  double last_omega_ = 0.0, peak_rpm_ = 0.0, peak_accel_ = 0.0;
+  double last_v_ = 0.0, last_omega_ = 0.0, peak_rpm_ = 0.0, peak_accel_ = 0.0, peak_yaw_accel_ = 0.0;
   SimTime last_t_;
 };
 
@@ -81,6 +89,7 @@ class CommandCheck final : public Check {
 void CommandCheckDef::validate(const std::string& at) const {
   const Validator v(at);
   v.check(max_rpm > 0.0, "max_rpm", "must be > 0", max_rpm);
+  v.check(max_accel > 0.0, "max_accel", "must be > 0", max_accel);
   v.check(max_yaw_accel > 0.0, "max_yaw_accel", "must be > 0", max_yaw_accel);
 }
 

@@ -16,12 +16,14 @@ struct CommandCheckDef {
 
   bool enabled = true;
   double max_rpm = 200.0;       // |wheel target| allowed (the motors' top speed)
+  double max_accel = 2.0;       // m/s², forward acceleration implied by successive commands
   double max_yaw_accel = 6.0;   // rad/s², angular acceleration implied by successive commands
 
   template <class A>
   void describe(A& a) {
     a.field("enabled", enabled, "", "false: not checked");
     a.field("max_rpm", max_rpm, "rpm", "largest wheel target, either sign");
+    a.field("max_accel", max_accel, "m/s²", "forward acceleration implied by successive commands");
     a.field("max_yaw_accel", max_yaw_accel, "rad/s²", "angular acceleration implied by successive commands");
   }
 

@@ -1,6 +1,7 @@
 // Cycle times: every periodic firmware message (a GenMsgCycleTime in the catalogue) arrives at
 // its cycle time within the tolerance; the heartbeat counts up by one per FW_STATE and never
-// falls silent longer than the heartbeat budget.
+// falls silent longer than the heartbeat budget; the firmware never asks to be woken after its
+// next periodic message is due.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -24,8 +25,9 @@ class CycleCheck final : public Check {
       const int ms = catalogue.dbc().cycleTimeMs(*m);
       if (ms > 0) streams_.push_back({g.group, m->name, SimTime::ms(ms)});
     }
-    char b[160];
-    std::snprintf(b, sizeof b, "each periodic firmware message within ±%.3f ms of its DBC cycle time; heartbeat +1 per FW_STATE, gaps <= %.0f ms",
+    char b[240];
+    std::snprintf(b, sizeof b, "each periodic firmware message within ±%.3f ms of its DBC cycle time, no wake-up asked for after one is due; "
+                  "heartbeat +1 per FW_STATE, gaps <= %.0f ms",
                   def.tolerance.toSeconds() * 1e3, def.heartbeat_gap.toSeconds() * 1e3);
     r_.budget = b;
   }
@@ -49,6 +51,7 @@ class CycleCheck final : public Check {
       }
       if (const auto state = d.as<fwif::views::FwState>()) heartbeat(o.t, *state, d.frame);
     }
+    judgeWakeup(o);
   }
 
   CheckResult finish(SimTime end, bool) override {
@@ -70,6 +73,7 @@ class CycleCheck final : public Check {
     }
     r_.summary = summary;
     r_.metrics["heartbeat.max_gap_ms"] = max_beat_gap_.toSeconds() * 1e3;
+    r_.metrics["late_wakeups"] = static_cast<double>(late_wakeups_);
     return r_;
   }
 
@@ -82,6 +86,22 @@ class CycleCheck final : public Check {
     SimTime last;
     std::vector<std::int64_t> intervals_us;
   };
+
+  // A firmware that asks to sleep past its next periodic message relies on an input frame to
+  // wake it in time: in lockstep the encoders do that every 5 ms, on a real bus nothing does.
+  void judgeWakeup(const Observation& o) {
+    if (o.wakeup == SimTime::max()) return;
+    const Stream* due = nullptr;
+    for (const Stream& s : streams_)
+      if (s.count > 0 && (due == nullptr || s.last + s.cycle < due->last + due->cycle)) due = &s;
+    if (due == nullptr || o.wakeup <= due->last + due->cycle + def_.tolerance) return;
+    ++late_wakeups_;
+    if (late_wakeups_ > 1) return;
+    char b[160];
+    std::snprintf(b, sizeof b, "asked to run next at %.3f s, after its next %s is due at %.3f s", o.wakeup.toSeconds(), due->name.c_str(),
+                  (due->last + due->cycle).toSeconds());
+    fail(r_, o.t, b);
+  }
 
   void heartbeat(SimTime t, const fwif::views::FwState& state, const fwif::CanFrame* frame) {
     const int beat = static_cast<int>(std::lround(state.heartbeat));
@@ -102,6 +122,7 @@ class CycleCheck final : public Check {
   bool have_beat_ = false;
   int last_beat_ = 0;
   SimTime last_beat_t_, max_beat_gap_;
+  std::uint64_t late_wakeups_ = 0;  // stops at which the firmware asked to sleep past a periodic message
 };
 
 }  // namespace

@@ -38,8 +38,11 @@ class LoopTimeCheck final : public Check {
 
   CheckResult finish(SimTime end, bool) override {
     if (reports_ == 0) fail(r_, end, "the firmware never reported its loop timing");
-    char b[96];
-    std::snprintf(b, sizeof b, "%d reports, max loop %d us, %d overruns", reports_, peak_, overruns_);
+    char b[200];
+    // Every loop at 0 us: the firmware's cycle counter is the bench's simulated time (lockstep),
+    // where a loop takes no time at all; the budget says nothing about the real MCU then.
+    std::snprintf(b, sizeof b, "%d reports, max loop %d us, %d overruns%s", reports_, peak_, overruns_,
+                  reports_ > 0 && peak_ == 0 ? " (not judged in lockstep: every loop took 0 us of simulated time)" : "");
     r_.summary = b;
     r_.metrics = {{"max_us", peak_}, {"overruns", overruns_}};
     return r_;

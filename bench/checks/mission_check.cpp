@@ -10,6 +10,7 @@
 
 #include "bench/checks/mission_check.hpp"
 
+#include "bench/checks/collected_route.hpp"
 #include "bench/checks/metrics.hpp"
 #include "common/error.hpp"
 
@@ -28,91 +29,50 @@ class MissionCheck final : public Check {
     r_.budget = b;
   }
 
-  void observe(const Observation& o) override {
-    if (!started_) {
-      started_ = true;
-      balls_ = static_cast<int>(o.truth.floor.size());
-      last_pos_ = o.truth.chassis.pose.position;
-    }
-    // The interval since the previous stop counts with the state the firmware had set then.
-    const Eigen::Vector2d p = o.truth.chassis.pose.position;
-    if (!serving_ && !done_) {
-      driven_ += (p - last_pos_).norm();
-      moving_time_ += o.t - last_t_;
-    }
-    last_pos_ = p;
-    last_t_ = o.t;
-    for (const DecodedFrame& d : o.from_firmware)
-      if (d.group == fwif::Group::MechCmd) serving_ = servingCommand(d);
-    for (const plant::PlantEvent& e : o.events) {
-      if (e.kind == plant::EventKind::BallCaptured) {
-        trip_.push_back(e.where);
-        if (std::find(collected_ids_.begin(), collected_ids_.end(), e.ball) == collected_ids_.end()) collected_ids_.push_back(e.ball);
-      }
-      if (e.kind == plant::EventKind::BallCleared) last_cleared_ = e.time;
-    }
-    if (serving_ && !trip_.empty()) closeTrip();
-    captured_ = static_cast<int>(collected_ids_.size());  // a ball served out of the bin and fetched again counts once
-    cleared_ = o.truth.cleared;
-    if (cleared_ == balls_ && balls_ > 0) done_ = true;
-  }
+  void observe(const Observation& o) override { route_.observe(o); }
 
   CheckResult finish(SimTime end, bool) override {
-    if (!trip_.empty()) closeTrip();
-    const double t = moving_time_.toSeconds();
-    const double t_limit = 2.0 * route_ / def_.v0;
-    const double mean_speed = t > 0.0 ? driven_ / t : 0.0;
+    route_.finish();
+    const int balls = route_.balls(), captured = route_.collected(), cleared = route_.cleared();
+    const double s_p = route_.routeMetres(), driven = route_.drivenMetres();
+    const double t = route_.movingTime().toSeconds();
+    const double t_limit = 2.0 * s_p / def_.v0;
+    const double mean_speed = t > 0.0 ? driven / t : 0.0;
     const double speed_rate = mean_speed / def_.v0;
-    const int need_collected = def_.collected < 0 ? balls_ : def_.collected;
-    const int need_cleared = def_.cleared < 0 ? balls_ : def_.cleared;
-    if (captured_ < need_collected) fail(r_, end, std::to_string(captured_) + " of " + std::to_string(need_collected) + " balls collected");
-    if (cleared_ < need_cleared) fail(r_, end, std::to_string(cleared_) + " of " + std::to_string(need_cleared) + " balls cleared");
+    const int need_collected = def_.collected < 0 ? balls : def_.collected;
+    const int need_cleared = def_.cleared < 0 ? balls : def_.cleared;
+    if (captured < need_collected) fail(r_, end, std::to_string(captured) + " of " + std::to_string(need_collected) + " balls collected");
+    if (cleared < need_cleared) fail(r_, end, std::to_string(cleared) + " of " + std::to_string(need_cleared) + " balls cleared");
     char b[200];
-    if (def_.t_limit && balls_ > 0 && !(t < t_limit)) {
-      std::snprintf(b, sizeof b, "t = %.1f s is not below T_limit = %.1f s (s_p = %.2f m)", t, t_limit, route_);
+    if (def_.t_limit && balls > 0 && !(t < t_limit)) {
+      std::snprintf(b, sizeof b, "t = %.1f s is not below T_limit = %.1f s (s_p = %.2f m)", t, t_limit, s_p);
       fail(r_, end, b);
     }
-    if (speed_rate < def_.min_speed_rate) {
+    if (balls > 0 && speed_rate < def_.min_speed_rate) {
       std::snprintf(b, sizeof b, "SpeedRate %.3f below %.3f", speed_rate, def_.min_speed_rate);
       fail(r_, end, b);
     }
     std::snprintf(b, sizeof b, "%d/%d collected, %d cleared; s_p %.2f m, t %.1f s, T_limit %.1f s, v_mean %.3f m/s, SpeedRate %.3f",
-                  captured_, balls_, cleared_, route_, t, t_limit, mean_speed, speed_rate);
+                  captured, balls, cleared, s_p, t, t_limit, mean_speed, speed_rate);
     r_.summary = b;
-    r_.metrics = {{"balls", balls_},
-                  {"collected", captured_},
-                  {std::string(metric::kBallsCleared.name), cleared_},
-                  {"route_m", route_},
+    r_.metrics = {{"balls", balls},
+                  {"collected", captured},
+                  {std::string(metric::kBallsCleared.name), cleared},
+                  {"route_m", s_p},
                   {std::string(metric::kMissionTime.name), t},
                   {"t_limit_s", t_limit},
-                  {"success", balls_ == 0 || t < t_limit},
+                  {"success", balls == 0 || t < t_limit},
                   {"mean_speed", mean_speed},
                   {std::string(metric::kSpeedRate.name), speed_rate},
-                  {"driven_m", driven_},
-                  {"last_cleared_s", last_cleared_.toSeconds()}};
+                  {"driven_m", driven},
+                  {"last_cleared_s", route_.lastCleared().toSeconds()}};
     return r_;
   }
 
  private:
-  void closeTrip() {
-    Eigen::Vector2d at{0.0, 0.0};
-    for (const Eigen::Vector2d& b : trip_) {
-      route_ += (b - at).norm();
-      at = b;
-    }
-    route_ += at.norm();
-    trip_.clear();
-  }
-
   MissionCheckDef def_;
   CheckResult r_;
-  bool started_ = false, serving_ = false, done_ = false;
-  int balls_ = 0, captured_ = 0, cleared_ = 0;
-  std::vector<Eigen::Vector2d> trip_;
-  std::vector<plant::BallId> collected_ids_;
-  double route_ = 0.0, driven_ = 0.0;
-  Eigen::Vector2d last_pos_{0.0, 0.0};
-  SimTime last_t_, moving_time_, last_cleared_;
+  CollectedRoute route_;
 };
 
 }  // namespace

@@ -19,7 +19,7 @@ struct MissionCheckDef {
   int cleared = -1;           // balls that must land in the bin; -1: all
   bool t_limit = true;        // require t < T_limit = 2 s_p / v0 (eqs. 21–22)
   double v0 = 0.5;            // m/s, the base speed of eqs. 21 and 26
-  double min_speed_rate = 0.0;  // SpeedRate = v̄ / v0 at least this
+  double min_speed_rate = 0.5;  // SpeedRate = v̄ / v0 at least this (half of v0 by default)
 
   template <class A>
   void describe(A& a) {

@@ -17,6 +17,7 @@ struct SafetyCheckDef {
   bool enabled = true;
   int max_collisions = 0;                  // with walls and obstacles
   double still_speed = 0.02;               // m/s: after Standby the robot must stay below this...
+  double still_yaw_rate = 0.02;            // rad/s: ...and turn slower than this...
   SimTime settle = SimTime::s(1);          // ...once this long has passed
 
   template <class A>
@@ -24,6 +25,7 @@ struct SafetyCheckDef {
     a.field("enabled", enabled, "", "false: not checked");
     a.field("max_collisions", max_collisions, "", "with walls and obstacles");
     a.field("still_speed", still_speed, "m/s", "after Standby the robot must stay below this…");
+    a.field("still_yaw_rate", still_yaw_rate, "rad/s", "… and turn slower than this …");
     a.field("settle", settle, "", "… once this long has passed");
   }
 

@@ -1,7 +1,9 @@
 // The serve cycle, from the firmware's mechanism commands and the plant's truth: a serve starts
 // only with balls stored (and a full track when required) and the robot within the clearing
 // radius; it ends with the track empty and within its duration budget; the feed rod does not
-// run on an empty storage for longer than its budget; collection resumes while balls remain.
+// run on an empty storage for longer than its budget, nor into a serve wheel not yet at speed;
+// every served ball lands in the clearing bin;
+// collection resumes while balls remain.
 #include <cmath>
 #include <cstdio>
 
@@ -20,9 +22,10 @@ class ServeCheck final : public Check {
     r_.name = "serve";
     char b[400];
     std::snprintf(b, sizeof b, "starts within %.2f m of the clearing point with balls stored%s; ends with the track empty within %.0f s; "
-                  "feed on an empty storage <= %.1f s; collecting again within %.0f s while balls remain",
+                  "feed on an empty storage <= %.1f s, only into a wheel at %.0f %% of its speed; at most %d balls missing the bin; "
+                  "collecting again within %.0f s while balls remain",
                   def.clearing_radius, def.require_full ? " and the track full" : "", def.max_duration.toSeconds(),
-                  def.empty_running.toSeconds(), def.resume_within.toSeconds());
+                  def.empty_running.toSeconds(), 100.0 * def.feed_wheel_fraction, def.max_missed, def.resume_within.toSeconds());
     r_.budget = b;
   }
 
@@ -35,6 +38,24 @@ class ServeCheck final : public Check {
       if ((feed || wheel) && !serving_) start(o, d);
       else if (!feed && !wheel && serving_) stop(o, d);
       if (brush && awaiting_resume_) awaiting_resume_ = false;
+    }
+    for (const plant::PlantEvent& e : o.events) {
+      if (e.kind != plant::EventKind::BallLanded) continue;
+      if (++missed_ <= def_.max_missed) continue;
+      char b[120];
+      std::snprintf(b, sizeof b, "served ball %u landed outside the bin at (%.2f, %.2f), %.2f m from the clearing point",
+                    static_cast<unsigned>(e.ball), e.where.x(), e.where.y(), e.where.norm());
+      fail(r_, e.time, b);
+    }
+    const plant::MechanismTruth& m = o.truth.mechanisms;
+    if (m.feed) {
+      slowest_feed_ = std::fmin(slowest_feed_, m.serve_wheel_fraction);
+      if (m.serve_wheel_fraction < def_.feed_wheel_fraction && !flagged_slow_feed_) {
+        flagged_slow_feed_ = true;
+        char b[120];
+        std::snprintf(b, sizeof b, "feed rod running with the serve wheel at %.0f %% of its speed", 100.0 * m.serve_wheel_fraction);
+        fail(r_, o.t, b);
+      }
     }
     if (serving_ && feed_ && stored(o.truth.storage) == 0) {
       if (!empty_since_) empty_since_ = o.t;
@@ -54,14 +75,16 @@ class ServeCheck final : public Check {
 
   CheckResult finish(SimTime end, bool) override {
     if (serving_ && end - started_at_ > def_.max_duration) fail(r_, end, "serve started at " + formatSeconds(started_at_) + " never ended");
-    char b[160];
-    std::snprintf(b, sizeof b, "%d serves, %.1f s serving in all, longest %.1f s, farthest start %.2f m from the clearing point",
-                  serves_, total_.toSeconds(), longest_.toSeconds(), farthest_);
+    char b[240];
+    std::snprintf(b, sizeof b, "%d serves, %.1f s serving in all, longest %.1f s, farthest start %.2f m from the clearing point, %d balls missed the bin",
+                  serves_, total_.toSeconds(), longest_.toSeconds(), farthest_, missed_);
     r_.summary = b;
     r_.metrics["serves"] = serves_;
     r_.metrics["serving_s"] = total_.toSeconds();
     r_.metrics["longest_serve_s"] = longest_.toSeconds();
     r_.metrics["farthest_start_m"] = farthest_;
+    r_.metrics["missed_bin"] = missed_;
+    if (slowest_feed_ <= 1.0) r_.metrics["slowest_wheel_at_feed"] = slowest_feed_;
     return r_;
   }
 
@@ -100,10 +123,11 @@ class ServeCheck final : public Check {
 
   ServeCheckDef def_;
   CheckResult r_;
-  bool serving_ = false, feed_ = false, flagged_empty_ = false, awaiting_resume_ = false;
+  bool serving_ = false, feed_ = false, flagged_empty_ = false, awaiting_resume_ = false, flagged_slow_feed_ = false;
+  double slowest_feed_ = 2.0;  // the serve wheel's lowest speed fraction seen with the feed rod running; > 1: never ran
   SimTime started_at_, stopped_at_, total_, longest_;
   std::optional<SimTime> empty_since_;
-  int serves_ = 0;
+  int serves_ = 0, missed_ = 0;  // missed_: served balls that landed outside the bin
   double farthest_ = 0.0;
 };
 
@@ -115,6 +139,8 @@ void ServeCheckDef::validate(const std::string& at) const {
   v.check(max_duration > SimTime::zero(), "max_duration", "must be > 0");
   v.check(empty_running >= SimTime::zero(), "empty_running", "must be >= 0");
   v.check(resume_within > SimTime::zero(), "resume_within", "must be > 0");
+  v.check(max_missed >= 0, "max_missed", "must be >= 0", max_missed);
+  v.check(feed_wheel_fraction >= 0.0 && feed_wheel_fraction <= 1.0, "feed_wheel_fraction", "must be in 0..1", feed_wheel_fraction);
 }
 
 std::unique_ptr<Check> makeCheck(const ServeCheckDef& def, const CheckContext&) {

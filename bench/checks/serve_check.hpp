@@ -20,6 +20,8 @@ struct ServeCheckDef {
   SimTime max_duration = SimTime::s(20); // one serve, start to stop
   SimTime empty_running = SimTime::s(3); // feed rod running on an empty storage, at most
   SimTime resume_within = SimTime::s(15);// collecting again after a serve while balls remain
+  int max_missed = 0;                    // served balls landing outside the clearing bin, at most
+  double feed_wheel_fraction = 0.7;      // the feed rod runs only with the serve wheel at least this fraction of its speed
 
   template <class A>
   void describe(A& a) {
@@ -29,6 +31,8 @@ struct ServeCheckDef {
     a.field("max_duration", max_duration, "", "one serve, start to stop");
     a.field("empty_running", empty_running, "", "feed rod running on an empty storage, at most");
     a.field("resume_within", resume_within, "", "collecting again after a serve while balls remain");
+    a.field("max_missed", max_missed, "balls", "served balls landing outside the clearing bin, at most");
+    a.field("feed_wheel_fraction", feed_wheel_fraction, "", "the feed rod runs only with the serve wheel at least this fraction of its nominal speed");
   }
 
   void validate(const std::string& at) const;  // throws ConfigError

@@ -10,6 +10,7 @@ plant:
   scatter: {count: 16, keep_out: 1.0}
   storage: {track_capacity: 8}
 checks:
-  mission: {v0: 0.5, t_limit: true}
+  # min_speed_rate: the reference firmware's lowest over seeds 1-10 is 0.670 (seed 8); 0.05 below it
+  mission: {v0: 0.5, t_limit: true, min_speed_rate: 0.62}
   serve: {clearing_radius: 1.0, max_duration: 20 s}
   estimator: {mean: 0.30, max: 0.60}

@@ -8,7 +8,10 @@ namespace fw {
 
 void TrackMonitor::onStartRange(float range, bool valid, std::uint64_t now_us) {
   if (!valid) return;
-  if (std::fabs(range - candidate_) > 0.5f * c_.ball_radius) {
+  // A ball more or fewer moves the range by a diameter (4 cm); the laser's noise at the empty
+  // track's 0.33 m is σ ≈ 5 mm. A radius (2 cm) tells the two apart; half a radius (1.9 σ)
+  // restarted the debounce on most samples and left the count stale for seconds after a serve.
+  if (std::fabs(range - candidate_) > c_.ball_radius) {
     candidate_ = range;
     candidate_since_ = now_us;
   } else if (elapsedUs(now_us, candidate_since_) >= c_.full_debounce_us) {

@@ -96,7 +96,7 @@ def validate(mutants, src):
             problems.append(f"mutant {mu['id']}: its replacement changes nothing")
         if not (src / mu["scenario"]).is_file():
             problems.append(f"mutant {mu['id']}: scenario {mu['scenario']} does not exist")
-        if mu["expect"] not in checks:
+        if mu["expect"] not in checks and mu["expect"] != "equivalent":
             problems.append(f"mutant {mu['id']}: expects '{mu['expect']}', not a check of bench/checks ({', '.join(sorted(checks))})")
     return problems
 
@@ -190,6 +190,10 @@ def judge(mu, verdict, failed, identical):
     the unmutated run's, i.e. the scenario never reached the mutated code (or the mutant is
     equivalent there): no check could have caught it, which a new scenario, not a check, fixes."""
     exp = mu["expect"]
+    if exp == "equivalent":  # claimed to change nothing the bench can see: verified, not trusted
+        if verdict == "pass" and identical:
+            return False, "equivalent (frames identical to the unmutated run)"
+        return False, f"NOT EQUIVALENT: verdict {verdict}{', failed ' + ', '.join(failed) if failed else ''}, frames {'identical' if identical else 'differ'}"
     if verdict == "pass":
         return False, "MISSED (frames identical to the unmutated run)" if identical else "MISSED"
     if verdict in ("hang", "crash"):
@@ -331,7 +335,7 @@ def main():
     with concurrent.futures.ThreadPoolExecutor(max(1, len(workers))) as ex:
         list(ex.map(one, todo_mut))
 
-    caught = errors = 0
+    caught = errors = equivalent = 0
     width = max(len(m["id"]) for m in mutants)
     for mu in mutants:
         r = cache.get(mu["id"])
@@ -341,10 +345,12 @@ def main():
         else:
             line = r["line"]
             caught += r["caught"]
+            equivalent += line.startswith("equivalent")
             errors += line.startswith("ERROR")
         print(f"{mu['id']:<{width}}  {line}")
-    print(f"score: {caught}/{len(mutants)} caught by the intended check ({100.0 * caught / len(mutants):.0f} %), "
-          f"{time.monotonic() - t0:.0f} s")
+    judged = len(mutants) - equivalent
+    print(f"score: {caught}/{judged} caught by the intended check ({100.0 * caught / max(1, judged):.0f} %), "
+          f"{equivalent} of {len(mutants)} mutants equivalent on their scenario (verified: frames identical), {time.monotonic() - t0:.0f} s")
     if errors:
         print(f"{errors} mutants did not build, run or finish", file=sys.stderr)
         return 3

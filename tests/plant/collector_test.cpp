@@ -66,14 +66,22 @@ TEST(Collector, BrushOffPushesTheBallInstead) {
   EXPECT_GT(t.floor[0].position.y(), 0.5);  // shoved ahead of the robot
 }
 
-TEST(Collector, FullStorageBlocksTheBrush) {
+TEST(Collector, FullStorageBlocksTheBrushAndReportsTheRefusedBallOncePerTouch) {
   PlantDef def = ballsAhead({0.35, 0.6, 0.85});
   def.storage.track_capacity = 1;
   def.storage.turntable_notches = 1;
   def.storage.turntable_rpm = 60.0;
   Plant plant(def, 1);
   plant.commandMechanisms({.brush = true, .turntable = true});
-  drive(plant, wheelsFor(def.chassis, 0.1, 0.0), 9_s);
+  std::vector<BallId> refused;
+  drive(plant, wheelsFor(def.chassis, 0.1, 0.0), 9_s, [&](const Plant& p) {
+    for (const PlantEvent& e : p.events())
+      if (e.kind == EventKind::BallRefused) {
+        refused.push_back(e.ball);
+        EXPECT_TRUE(p.truth().storage.collector_blocked);
+      }
+  });
+  EXPECT_EQ(refused, std::vector<BallId>{2u});  // the brush keeps pushing it: one touch, one event
   const Truth& t = plant.truth();
   EXPECT_EQ(t.captured, 2);
   EXPECT_EQ(t.storage.in_track, 1);
