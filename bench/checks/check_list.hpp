@@ -11,6 +11,7 @@
 #include "bench/checks/estimator_check.hpp"
 #include "bench/checks/latency_check.hpp"
 #include "bench/checks/loop_time_check.hpp"
+#include "bench/checks/map_check.hpp"
 #include "bench/checks/mission_check.hpp"
 #include "bench/checks/protocol_check.hpp"
 #include "bench/checks/safety_check.hpp"
@@ -19,6 +20,6 @@
 namespace hil::bench {
 
 using ChecksDef = CheckSet<CommandCheckDef, CycleCheckDef, LatencyCheckDef, ServeCheckDef, MissionCheckDef,
-                           EstimatorCheckDef, SafetyCheckDef, LoopTimeCheckDef, ProtocolCheckDef>;
+                           EstimatorCheckDef, MapCheckDef, SafetyCheckDef, LoopTimeCheckDef, ProtocolCheckDef>;
 
 }  // namespace hil::bench

@@ -186,7 +186,7 @@ void Firmware::cycle(std::uint64_t now_us) {
   in.yaw = estimator_.yaw();
   in.command = pending_command_;
   pending_command_ = msg::Command::None;
-  sendOutputs(mission_.update(in));
+  sendOutputs(mission_.update(in), now_us);
 
   ++cycles_run_;
   const std::uint32_t counts = hal_.cycles() - start;
@@ -202,7 +202,7 @@ void Firmware::send(const Frame& f) {
   if (!hal_.transmit(f)) ++counters_.tx_failures;
 }
 
-void Firmware::sendOutputs(const MissionOutputs& out) {
+void Firmware::sendOutputs(const MissionOutputs& out, std::uint64_t now_us) {
   motion_ = limitRate(out.motion, motion_, static_cast<float>(kCycleUs) * 1e-6f, c_.drive);
   const WheelRpm w = wheelRpm(motion_, c_.drive);
   send(msg::pack(msg::WheelCmd{.left_target_rpm = w.left, .right_target_rpm = w.right, .counter = wheel_counter_++}));
@@ -219,6 +219,7 @@ void Firmware::sendOutputs(const MissionOutputs& out) {
                                 .y = estimator_.position().y,
                                 .heading = estimator_.yaw(),
                                 .speed = estimator_.speed()}));
+    sendMapEntry(now_us);  // in POSE_EST's cycle: the bench reads the entry against that estimate
   }
   if (slot == 3) {
     msg::FwState s;
@@ -231,6 +232,24 @@ void Firmware::sendOutputs(const MissionOutputs& out) {
     send(msg::pack(s));
   }
   if (slot == 13) send(msg::pack(timing_));
+}
+
+void Firmware::sendMapEntry(std::uint64_t now_us) {
+  msg::MapBall m;  // all zero when the map is empty: Count 0
+  const int n = map_.size();
+  if (n > 0) {
+    if (map_cursor_ >= n) map_cursor_ = 0;  // the map shrank since the last entry sent
+    const MappedBall& b = map_[map_cursor_];
+    m.x = b.p.x;
+    m.y = b.p.y;
+    m.index = static_cast<std::uint8_t>(map_cursor_);
+    m.count = static_cast<std::uint8_t>(n);
+    m.confirmed = b.confirmed;
+    m.sightings = static_cast<std::uint8_t>(b.sightings > 0xFF ? 0xFF : b.sightings);
+    m.age = static_cast<float>(elapsedUs(now_us, b.last_seen_us)) * 1e-6f;  // s; the packer saturates at 25.5
+    map_cursor_ = (map_cursor_ + 1) % n;
+  }
+  send(msg::pack(m));
 }
 
 }  // namespace fw

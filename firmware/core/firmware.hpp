@@ -2,7 +2,8 @@
 // The reference firmware: inputs as frames, a 5 ms control cycle (estimator → ball map →
 // mission → wheel and mechanism commands), outputs as frames at the catalogue's cycle times
 // (WHEEL_CMD every cycle; MECH_CMD and POSE_EST every 20 ms; FW_STATE and LOOP_TIMING every
-// 100 ms, staggered so no cycle sends them all). Time is passed in: the target's loop (lockstep
+// 100 ms, staggered so no cycle sends them all; MAP_BALL, one ball-map entry in turn, with each
+// POSE_EST). Time is passed in: the target's loop (lockstep
 // or free-running, run_loops.hpp) says when each frame arrived and what time it is.
 // All memory is inside the object (about 30 KB, mostly the GA's scratch); a target allocates
 // one statically. A BENCH_CONTROL Reset asks the target to construct it afresh.
@@ -64,7 +65,8 @@ class Firmware {
   void endCameraFrame(std::uint64_t now_us);
   PoseAt poseAt(std::uint64_t t_us) const;
   void send(const Frame& f);
-  void sendOutputs(const MissionOutputs& out);
+  void sendOutputs(const MissionOutputs& out, std::uint64_t now_us);
+  void sendMapEntry(std::uint64_t now_us);
 
   RobotConfig c_;
   Hal& hal_;
@@ -94,6 +96,7 @@ class Firmware {
 
   Motion motion_;  // the last commanded motion, rate-limited
   std::uint8_t wheel_counter_ = 0, mech_counter_ = 0, heartbeat_ = 0;
+  int map_cursor_ = 0;  // the map entry the next MAP_BALL reports
   msg::LoopTiming timing_;
   FirmwareCounters counters_;
 };

@@ -6,63 +6,14 @@
 
 #include "bench/actuation.hpp"
 #include "common/error.hpp"
+#include "tests/bench/check_feed.hpp"
 
 namespace hil::bench {
 namespace {
 
 using fwif::Group;
-
-struct Feed {
-  fwif::Catalogue cat = fwif::Catalogue::robot();
-  plant::PlantDef plant;
-  plant::Truth truth;
-  std::vector<fwif::CanFrame> frames;  // stable storage for the frames decoded below
-  std::vector<DecodedFrame> decoded;
-  std::vector<plant::PlantEvent> events;
-  std::vector<fwif::CanFrame> sensor_frames;  // what the firmware was sent at the stop
-  FirmwareState state;
-
-  CheckContext context() const { return {cat, plant}; }
-  Feed() {
-    truth.storage.track_capacity = 8;
-    frames.reserve(100000);
-  }
-  void add(Group g, fwif::GroupValues v) {
-    fwif::CanFrame f;
-    cat.encode(g, v, f);
-    frames.push_back(f);
-    decoded.push_back({g, v, &frames.back()});
-  }
-  void at(Check& c, SimTime t, std::size_t sent = 0) {
-    sensor_frames.assign(sent, fwif::CanFrame{});
-    for (const DecodedFrame& d : decoded) keepReport(d, t, state);  // as the closed loop does
-    c.observe({t, truth, events, decoded, sensor_frames, {}, {}, state});
-    decoded.clear();
-    events.clear();
-  }
-  // A firmware that does everything on time, from 0 to `end`, with `wheel_period` between commands.
-  void healthy(Check& c, SimTime end, SimTime wheel_period = SimTime::ms(5)) {
-    int beat = 0;
-    for (SimTime t; t < end; t += SimTime::ms(1)) {
-      if (t.count() % wheel_period.count() == 0) add(Group::WheelCmd, {20.0, 20.0, 0.0});
-      if (t.count() % 20000 == 0) {
-        add(Group::MechCmd, {1, 1, 0, 0, 0});
-        add(Group::PoseEst, {truth.chassis.pose.position.x(), truth.chassis.pose.position.y(), truth.chassis.pose.heading, 0});
-      }
-      if (t.count() % 100000 == 0) {
-        add(Group::FwState, {4, static_cast<double>(beat++ % 256), 0, 0, 0, 0});
-        add(Group::LoopTiming, {3, 40, 0, 0});
-      }
-      at(c, t, t.count() % 2000 == 0 ? 1 : 0);
-    }
-  }
-};
-
-bool mentions(const CheckResult& r, const std::string& text) {
-  for (const Evidence& e : r.evidence)
-    if (e.what.find(text) != std::string::npos) return true;
-  return false;
-}
+using test_feed::Feed;
+using test_feed::mentions;
 
 TEST(Checks, CyclesPassOnTimeAndFailAMotorCommandEvery8ms) {
   Feed ok;
@@ -270,7 +221,7 @@ TEST(CheckList, MakesEveryEnabledCheckInListOrderWithTheNameItsBudgetsAreReadUnd
   defs.get<LatencyCheckDef>().enabled = false;
   std::vector<std::string> names;
   for (auto& c : defs.make(f.context())) names.push_back(c->finish(SimTime::zero(), true).name);
-  EXPECT_EQ(names, (std::vector<std::string>{"commands", "cycles", "serve", "mission", "estimator", "safety", "loop_time", "protocol"}));
+  EXPECT_EQ(names, (std::vector<std::string>{"commands", "cycles", "serve", "mission", "estimator", "map", "safety", "loop_time", "protocol"}));
   defs.get<MissionCheckDef>().v0 = -1.0;
   try {
     defs.validate("checks");

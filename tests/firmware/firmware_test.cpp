@@ -9,6 +9,7 @@
 
 #include "firmware/core/lockstep.hpp"
 #include "firmware/core/run_loops.hpp"
+#include "firmware/core/stereo_locator.hpp"
 
 namespace fw {
 namespace {
@@ -58,6 +59,7 @@ TEST(Firmware, SendsEachReportAtItsCatalogueCycleTime) {
   EXPECT_EQ(count[msg::PoseEst::kId], 50);      // 20 ms
   EXPECT_EQ(count[msg::FwState::kId], 10);      // 100 ms
   EXPECT_EQ(count[msg::LoopTiming::kId], 10);   // 100 ms
+  EXPECT_EQ(count[msg::MapBall::kId], 50);      // 20 ms, with POSE_EST
   EXPECT_EQ(fw.cyclesRun(), 200u);
 }
 
@@ -87,6 +89,70 @@ TEST(Firmware, WheelCommandsStayWithinTheDriveAccelerationLimits) {
   }
   EXPECT_EQ(fw.mission().state(), msg::State::Scan);
   EXPECT_NEAR(peak_omega, config.mission.scan_rate, 0.01f);  // the ramp reached the scan rate
+}
+
+// A stereo pair the locator takes for a floor ball: the left pixel given, the right one in the
+// middle of the row's span that passes the disparity gate.
+msg::CameraDetection floorBall(const RobotConfig& config, std::uint8_t index, float u_left, float v) {
+  const StereoLocator locator(config.camera, config.storage.ball_radius);
+  float first = -1.0f, last = -1.0f;
+  for (float u = u_left; u > u_left - 200.0f; u -= 0.25f) {
+    if (!locator.locate(u_left, v, u, v).ok) continue;
+    if (first < 0.0f) first = u;
+    last = u;
+  }
+  EXPECT_GE(last, 0.0f) << "no right pixel for (" << u_left << ", " << v << ")";
+  return {.index = index, .u_left = u_left, .v_left = v, .u_right = 0.5f * (first + last), .v_right = v, .radius = 8.0f, .confidence = 1.0f};
+}
+
+TEST(Firmware, SendsEveryBallMapEntryInTurnWithItsPositionSightingsAndConfirmation) {
+  QueueHal hal;
+  const RobotConfig config;
+  Firmware fw(config, hal);
+  LockstepLoop loop(hal);
+  std::vector<msg::MapBall> sent;
+  std::uint16_t frame_counter = 0;
+  for (std::uint64_t t = 0; t < 2500000; t += 5000) {
+    if (t % 100000 == 0) {  // standing at the clearing point
+      hal.rx.push_back(msg::pack(msg::GnssFix{.latitude_raw = config.nav.origin_lat_e7, .longitude_raw = config.nav.origin_lon_e7}));
+      hal.rx.push_back(msg::pack(msg::ImuHeading{.heading = 0.0f}));
+    }
+    if (t >= 1500000 && t < 1700000 && t % 35000 == 0) {  // six camera frames of two balls
+      const std::uint8_t fc = static_cast<std::uint8_t>(frame_counter & 0xF);
+      hal.rx.push_back(msg::pack(msg::CameraFrame{.frame_counter = frame_counter++, .count = 2, .exposure_time_us = t}));
+      for (msg::CameraDetection d : {floorBall(config, 0, 200.0f, 150.0f), floorBall(config, 1, 450.0f, 120.0f)}) {
+        d.frame_counter = fc;
+        hal.rx.push_back(msg::pack(d));
+      }
+    }
+    hal.rx.push_back(sync(t));
+    hal.tx.clear();
+    loop.poll(fw);
+    for (const Frame& f : hal.tx)
+      if (msg::MapBall m; msg::parse(f, m)) sent.push_back(m);
+  }
+  ASSERT_EQ(fw.map().size(), 2);
+  ASSERT_EQ(sent.size(), 125u);  // every 20 ms
+  EXPECT_EQ(sent.front().count, 0);  // empty before the first frame
+  int tentative = 0;
+  for (const msg::MapBall& m : sent) {
+    if (m.count == 0) continue;
+    EXPECT_EQ(m.confirmed, m.sightings >= BallMapDef{}.confirm_sightings) << "sightings " << int(m.sightings);
+    tentative += m.confirmed ? 0 : 1;
+  }
+  EXPECT_GT(tentative, 0);
+  const msg::MapBall& a = sent[sent.size() - 2];
+  const msg::MapBall& b = sent.back();
+  EXPECT_EQ(a.index + b.index, 1);  // both entries, in turn
+  for (const msg::MapBall* m : {&a, &b}) {
+    const MappedBall& entry = fw.map()[m->index];
+    EXPECT_EQ(m->count, 2);
+    EXPECT_TRUE(m->confirmed);
+    EXPECT_EQ(m->sightings, 6);
+    EXPECT_NEAR(m->x, entry.p.x, 5e-4f);
+    EXPECT_NEAR(m->y, entry.p.y, 5e-4f);
+    EXPECT_NEAR(m->age, 0.8f, 0.051f);  // last seen at 1.68 s, reported at about 2.48 s
+  }
 }
 
 TEST(Firmware, HeartbeatCountsAndLoopTimingReportsTheMeasuredCycle) {

@@ -1,0 +1,180 @@
+// The ball map, judged in the robot's own frame: each confirmed MAP_BALL entry seen within
+// max_age is placed relative to the firmware's pose estimate (the latest POSE_EST, sent in the
+// same cycle) and compared with the true balls placed relative to the true pose. What makes the
+// robot reach a ball is where it believes the ball is relative to where it believes it is; the
+// estimator's own slowly varying error (position and heading) cancels out of that difference,
+// and the estimator check judges it separately. Tolerances grow with the entry's range, as
+// stereo depth error does. An entry with no true ball within the ghost radius — on the floor, or
+// captured within max_age — is a ghost; the others give the error: each against its tolerance,
+// the mean, and the mean error vector, whose length is a bias that no averaging removes.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <optional>
+#include <vector>
+
+#include "bench/checks/map_check.hpp"
+
+#include "common/error.hpp"
+#include "common/pose.hpp"
+
+namespace hil::bench {
+namespace {
+
+// The true ball nearest to where the firmware places an entry, both in the robot's frame.
+struct Nearest {
+  double distance = INFINITY;        // m
+  Eigen::Vector2d error{0.0, 0.0};   // m, entry − ball, robot frame (x forward, y left)
+  bool on_floor = false;             // false: a ball captured recently, or none at all
+  plant::BallId ball = plant::kNoBall;
+};
+
+struct Capture {
+  SimTime t;
+  Eigen::Vector2d where;  // m, world
+};
+
+class MapCheck final : public Check {
+ public:
+  explicit MapCheck(const MapCheckDef& def) : def_(def) {
+    r_.name = "map";
+    char b[200];
+    std::snprintf(b, sizeof b,
+                  "confirmed entries seen within %s, at range r: none without a true ball within %.2f m + %.2f r; error <= %.2f m + "
+                  "%.2f r, mean <= %.3f m, bias <= %.3f m",
+                  formatSeconds(def.max_age).c_str(), def.ghost_radius, def.ghost_per_m, def.max, def.max_per_m, def.mean, def.bias);
+    r_.budget = b;
+  }
+
+  void observe(const Observation& o) override {
+    for (const plant::PlantEvent& e : o.events)
+      if (e.kind == plant::EventKind::BallCaptured) captures_.push_back({e.time, e.where});
+    std::erase_if(captures_, [&](const Capture& c) { return o.t - c.t > def_.max_age; });
+    for (const DecodedFrame& d : o.from_firmware) {
+      if (const auto pose = d.as<fwif::views::PoseEst>()) {
+        estimate_ = Pose2{{pose->x, pose->y}, pose->heading};
+      } else if (const auto entry = d.as<fwif::views::MapBall>()) {
+        ++reports_;
+        entries_max_ = std::max(entries_max_, static_cast<int>(entry->count));
+        if (estimate_ && entry->count > 0 && entry->confirmed && entry->age <= def_.max_age.toSeconds())
+          judge(o, *entry, d.frame);
+      }
+    }
+  }
+
+  CheckResult finish(SimTime end, bool) override {
+    const double n = static_cast<double>(judged_);
+    const double mean = judged_ ? error_sum_ / n : 0.0;
+    const Eigen::Vector2d bias = judged_ ? Eigen::Vector2d(bias_sum_ / n) : Eigen::Vector2d::Zero();
+    char b[240];
+    if (mean > def_.mean) {
+      std::snprintf(b, sizeof b, "mean map error %.3f m", mean);
+      fail(r_, end, b);
+    }
+    if (bias.norm() > def_.bias) {
+      std::snprintf(b, sizeof b, "map bias %.3f m (%.3f m forward, %.3f m left of the true balls, robot frame)", bias.norm(),
+                    bias.x(), bias.y());
+      fail(r_, end, b);
+    }
+    if (reports_ == 0) {
+      r_.summary = "not judged: no MAP_BALL from the firmware";
+    } else if (judged_ == 0 && ghosts_ == 0) {
+      r_.summary = std::to_string(reports_) + " MAP_BALL, not judged: no confirmed entry seen within " + formatSeconds(def_.max_age);
+    } else {
+      std::snprintf(b, sizeof b,
+                    "%llu MAP_BALL (up to %d entries), %llu confirmed judged: %llu ghost; error mean %.3f m, max %.3f m (at %s), "
+                    "worst %.0f %% of its tolerance, bias %.3f m",
+                    static_cast<unsigned long long>(reports_), entries_max_, static_cast<unsigned long long>(judged_ + ghosts_),
+                    static_cast<unsigned long long>(ghosts_), mean, max_, formatSeconds(max_at_).c_str(), 100.0 * worst_share_,
+                    bias.norm());
+      r_.summary = b;
+    }
+    r_.metrics = {{"reports", static_cast<double>(reports_)}, {"entries_max", entries_max_},
+                  {"judged", n},                              {"ghosts", static_cast<double>(ghosts_)},
+                  {"mean_m", mean},                           {"max_m", max_},
+                  {"bias_m", bias.norm()},                    {"nearest_max_m", nearest_max_},
+                  {"worst_share", worst_share_}};
+    return r_;
+  }
+
+ private:
+  Nearest nearest(const Eigen::Vector2d& seen, const Observation& o) const {
+    const Pose2& truth = o.truth.chassis.pose;
+    Nearest best;
+    const auto consider = [&](const Eigen::Vector2d& world, bool on_floor, plant::BallId id) {
+      const Eigen::Vector2d e = seen - truth.toBody(world);
+      if (e.norm() < best.distance) best = {e.norm(), e, on_floor, id};
+    };
+    for (const plant::FloorBall& f : o.truth.floor) consider(f.position, true, f.id);
+    for (const Capture& c : captures_) consider(c.where, false, plant::kNoBall);
+    return best;
+  }
+
+  void judge(const Observation& o, const fwif::views::MapBall& entry, const fwif::CanFrame* frame) {
+    const Eigen::Vector2d seen = estimate_->toBody({entry.x, entry.y});  // where the firmware believes it is, from itself
+    const Nearest n = nearest(seen, o);
+    const double range = seen.norm();
+    const double ghost_radius = def_.ghost_radius + def_.ghost_per_m * range;
+    char b[240];
+    if (n.distance > ghost_radius) {
+      ++ghosts_;
+      char nearest_text[48] = "none on the floor";
+      if (std::isfinite(n.distance)) std::snprintf(nearest_text, sizeof nearest_text, "nearest %.2f m", n.distance);
+      std::snprintf(b, sizeof b,
+                    "ghost: entry %d at (%.3f, %.3f) m, %.2f m ahead and %.2f m left of the estimated pose, has no true ball "
+                    "within %.2f m (%s)",
+                    static_cast<int>(entry.index), entry.x, entry.y, seen.x(), seen.y(), ghost_radius, nearest_text);
+      fail(r_, o.t, b, frame);
+      return;
+    }
+    nearest_max_ = std::max(nearest_max_, n.distance);
+    if (!n.on_floor) return;  // the ball was taken since it was last seen: no position to compare
+    ++judged_;
+    error_sum_ += n.distance;
+    bias_sum_ += n.error;
+    if (n.distance > max_) {
+      max_ = n.distance;
+      max_at_ = o.t;
+    }
+    const double allowed = def_.max + def_.max_per_m * range;
+    worst_share_ = std::max(worst_share_, n.distance / allowed);
+    if (n.distance > allowed && !max_flagged_) {
+      max_flagged_ = true;
+      std::snprintf(b, sizeof b,
+                    "entry %d at (%.3f, %.3f) m, %.2f m away, is %.3f m from ball %u relative to the robot (%.3f m forward, %.3f m "
+                    "left; allowed %.3f m)",
+                    static_cast<int>(entry.index), entry.x, entry.y, range, n.distance, static_cast<unsigned>(n.ball), n.error.x(),
+                    n.error.y(), allowed);
+      fail(r_, o.t, b, frame);
+    }
+  }
+
+  MapCheckDef def_;
+  CheckResult r_;
+  std::optional<Pose2> estimate_;  // the latest POSE_EST
+  std::vector<Capture> captures_;  // within max_age
+  std::uint64_t reports_ = 0, judged_ = 0, ghosts_ = 0;
+  int entries_max_ = 0;
+  double error_sum_ = 0.0, max_ = 0.0, nearest_max_ = 0.0, worst_share_ = 0.0;  // worst error / its tolerance
+  Eigen::Vector2d bias_sum_{0.0, 0.0};
+  bool max_flagged_ = false;
+  SimTime max_at_;
+};
+
+}  // namespace
+
+void MapCheckDef::validate(const std::string& at) const {
+  const Validator v(at);
+  v.check(max_age > SimTime::zero(), "max_age", "must be > 0");
+  v.check(ghost_radius > 0.0, "ghost_radius", "must be > 0", ghost_radius);
+  v.check(ghost_per_m >= 0.0, "ghost_per_m", "must be >= 0", ghost_per_m);
+  v.check(mean > 0.0, "mean", "must be > 0", mean);
+  v.check(max >= mean, "max", "needs mean <= max", max);
+  v.check(max_per_m >= 0.0, "max_per_m", "must be >= 0", max_per_m);
+  v.check(ghost_radius >= max && ghost_per_m >= max_per_m, "ghost_radius", "an entry within the error budget cannot be a ghost: needs ghost_radius >= max and ghost_per_m >= max_per_m");
+  v.check(bias > 0.0, "bias", "must be > 0", bias);
+}
+
+std::unique_ptr<Check> makeCheck(const MapCheckDef& def, const CheckContext&) { return std::make_unique<MapCheck>(def); }
+
+}  // namespace hil::bench
