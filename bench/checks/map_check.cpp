@@ -82,9 +82,9 @@ class MapCheck final : public Check {
       r_.summary = std::to_string(reports_) + " MAP_BALL, not judged: no confirmed entry seen within " + formatSeconds(def_.max_age);
     } else {
       std::snprintf(b, sizeof b,
-                    "%llu MAP_BALL (up to %d entries), %llu confirmed judged: %llu ghost; error mean %.3f m, max %.3f m (at %s), "
+                    "%llu MAP_BALL (up to %d entries): %llu confirmed judged, %llu ghosts; error mean %.3f m, max %.3f m (at %s), "
                     "worst %.0f %% of its tolerance, bias %.3f m",
-                    static_cast<unsigned long long>(reports_), entries_max_, static_cast<unsigned long long>(judged_ + ghosts_),
+                    static_cast<unsigned long long>(reports_), entries_max_, static_cast<unsigned long long>(judged_),
                     static_cast<unsigned long long>(ghosts_), mean, max_, formatSeconds(max_at_).c_str(), 100.0 * worst_share_,
                     bias.norm());
       r_.summary = b;
