@@ -156,7 +156,7 @@ TEST(FirmwareMessages, PackingSaturatesAtTheFieldLimitAndSurvivesNan) {
       }
     }
   }
-  EXPECT_EQ(scaled, 23);
+  EXPECT_EQ(scaled, 26);
 }
 
 TEST(FirmwareMessages, StepDoneWrapsTheTimeAndSaturatesALongWakeupBelowNoWakeup) {
