@@ -18,6 +18,10 @@ struct MapCheckDef {
 
   // Stereo depth error grows with range (as Z², averaged down by repeated sightings), so the
   // per-entry tolerances grow with the entry's range r from the robot: radius + per_m · r.
+  // Defaults: the reference firmware on the shipped scenarios, seeds 1–10, has no ghost (every
+  // entry's nearest true ball within 0.10 m + 0.08 r), errors at most 72 % of their tolerance,
+  // a mean of at most 0.035 m and a bias of at most 0.011 m; the budgets leave ≥ ×1.6 (ghosts,
+  // out to the camera's 4.5 m), ×1.4 (each error), ×1.7 (mean) and ×2.7 (bias) above that.
   bool enabled = true;
   SimTime max_age = SimTime::s(1);  // entries last seen longer ago are not judged (the estimate has moved since)
   double ghost_radius = 0.30;       // m: a confirmed entry with no true ball within ghost_radius + ghost_per_m · r is a ghost
