@@ -11,6 +11,7 @@
 #include "bench/checks/estimator_check.hpp"
 #include "bench/checks/latency_check.hpp"
 #include "bench/checks/loop_time_check.hpp"
+#include "bench/checks/map_check.hpp"
 #include "bench/checks/mission_check.hpp"
 #include "bench/checks/protocol_check.hpp"
 #include "bench/checks/route_check.hpp"
@@ -21,7 +22,8 @@
 
 namespace hil::bench {
 
-using ChecksDef = CheckSet<CommandCheckDef, CycleCheckDef, LatencyCheckDef, ServeCheckDef, MissionCheckDef, RouteCheckDef, StateCheckDef, StorageCheckDef,
-                           EstimatorCheckDef, SafetyCheckDef, LoopTimeCheckDef, ProtocolCheckDef>;
+using ChecksDef = CheckSet<CommandCheckDef, CycleCheckDef, LatencyCheckDef, ServeCheckDef, MissionCheckDef, RouteCheckDef,
+                           StateCheckDef, StorageCheckDef, EstimatorCheckDef, MapCheckDef, SafetyCheckDef, LoopTimeCheckDef,
+                           ProtocolCheckDef>;
 
 }  // namespace hil::bench

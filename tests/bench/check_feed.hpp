@@ -1,16 +1,18 @@
 #pragma once
-// A hand-made run for the check tests: frames the firmware "sent", the truth and the plant's
-// events at each stop, fed to one check as the closed loop would.
+// A hand-made run for the checks' tests: frames the firmware "sent", the truth and events at
+// each stop, handed to a check as the closed loop would (tests/bench/checks_test.cpp,
+// map_check_test.cpp, oracle_checks_test.cpp).
 
 #include <string>
 #include <vector>
 
 #include "bench/actuation.hpp"
 #include "bench/checks/check.hpp"
+#include "bench/firmware_state.hpp"
 #include "firmware_iface/catalogue.hpp"
 #include "plant/plant_def.hpp"
 
-namespace hil::bench::testing {
+namespace hil::bench::test_feed {
 
 using fwif::Group;
 
@@ -51,6 +53,7 @@ struct Feed {
       if (t.count() % 20000 == 0) {
         add(Group::MechCmd, {1, 1, 0, 0, 0});
         add(Group::PoseEst, {truth.chassis.pose.position.x(), truth.chassis.pose.position.y(), truth.chassis.pose.heading, 0});
+        add(Group::MapBall, fwif::views::MapBall{}.values());  // an empty map: Count 0
       }
       if (t.count() % 100000 == 0) {
         add(Group::FwState, {4, static_cast<double>(beat++ % 256), 0, 0, 0, 0});
@@ -67,4 +70,4 @@ inline bool mentions(const CheckResult& r, const std::string& text) {
   return false;
 }
 
-}  // namespace hil::bench::testing
+}  // namespace hil::bench::test_feed

@@ -11,8 +11,8 @@ namespace hil::bench {
 namespace {
 
 using fwif::Group;
-using testing::Feed;
-using testing::mentions;
+using test_feed::Feed;
+using test_feed::mentions;
 
 TEST(Checks, CyclesPassOnTimeAndFailAMotorCommandEvery8ms) {
   Feed ok;
@@ -222,8 +222,8 @@ TEST(CheckList, MakesEveryEnabledCheckInListOrderWithTheNameItsBudgetsAreReadUnd
   defs.get<LatencyCheckDef>().enabled = false;
   std::vector<std::string> names;
   for (auto& c : defs.make(f.context())) names.push_back(c->finish(SimTime::zero(), true).name);
-  EXPECT_EQ(names, (std::vector<std::string>{"commands", "cycles", "serve", "mission", "route", "state", "storage", "estimator", "safety",
-                                              "loop_time", "protocol"}));
+  EXPECT_EQ(names, (std::vector<std::string>{"commands", "cycles", "serve", "mission", "route", "state", "storage", "estimator", "map",
+                                              "safety", "loop_time", "protocol"}));
   defs.get<MissionCheckDef>().v0 = -1.0;
   try {
     defs.validate("checks");

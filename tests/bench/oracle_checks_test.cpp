@@ -15,8 +15,8 @@ namespace hil::bench {
 namespace {
 
 using fwif::Group;
-using testing::Feed;
-using testing::mentions;
+using test_feed::Feed;
+using test_feed::mentions;
 
 // The true optimum by brute force: every visiting order, each cut into trips at its best.
 double exhaustiveOptimum(const std::vector<Eigen::Vector2d>& balls, int capacity) {

@@ -78,7 +78,7 @@ const GeneratedCodec* checkedCodec(const Message& msg) {
 }
 
 TEST(FirmwareMessages, EveryDbcMessageHasAFirmwareCounterpartWithItsSignals) {
-  ASSERT_EQ(dbc().messages.size(), 18u);
+  ASSERT_EQ(dbc().messages.size(), 19u);
   for (const Message& msg : dbc().messages) EXPECT_NE(checkedCodec(msg), nullptr) << msg.name;
   EXPECT_EQ(codecs().size(), dbc().messages.size());
 }
@@ -156,7 +156,7 @@ TEST(FirmwareMessages, PackingSaturatesAtTheFieldLimitAndSurvivesNan) {
       }
     }
   }
-  EXPECT_EQ(scaled, 23);
+  EXPECT_EQ(scaled, 26);
 }
 
 TEST(FirmwareMessages, StepDoneWrapsTheTimeAndSaturatesALongWakeupBelowNoWakeup) {
