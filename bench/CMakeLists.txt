@@ -20,6 +20,7 @@ hil_add_module(bench
     firmware_attachment.cpp
     firmware_process.cpp
     outcome.cpp
+    reference_estimator.cpp
     report.cpp
     run.cpp
     run_report.cpp

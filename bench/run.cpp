@@ -59,7 +59,7 @@ RunResult runScenario(const Scenario& s, const RunOptions& opt) {
   r.firmware_hash = firmware.hash();
   std::optional<fwif::FrameLog> log;
   if (!opt.out.empty()) log.emplace(fwif::FrameLog::Paths{opt.out / "frames.log", {}, {}});
-  std::vector<std::unique_ptr<Check>> checks = s.checks.make({catalogue, s.loop.plant});
+  std::vector<std::unique_ptr<Check>> checks = s.checks.make({catalogue, s.loop.plant, s.loop.sensors});
   if (!firmware.connected()) {
     r.verdict = Verdict::Crash;
     r.reason = firmware.failure();

@@ -23,6 +23,9 @@ class Catalogue;
 namespace hil::plant {
 struct PlantDef;
 }
+namespace hil::sensors {
+struct SensorSuiteDef;
+}
 
 namespace hil::bench {
 
@@ -51,6 +54,7 @@ class Check : public StopTap {
 struct CheckContext {
   const fwif::Catalogue& catalogue;  // the firmware's messages and their cycle times
   const plant::PlantDef& plant;      // the robot's geometry and limits
+  const sensors::SensorSuiteDef& sensors;  // the sensors' rates, noise and calibration (the estimator's yardstick)
 };
 
 inline constexpr std::size_t kMaxEvidence = 10;

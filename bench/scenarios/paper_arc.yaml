@@ -10,4 +10,4 @@ plant:
   balls: [[4.20, 4.14]]
 checks:
   mission: {t_limit: false}   # one ball: start-up and the scan dominate t; this run is about the estimate
-  estimator: {mean: 0.30, max: 0.60}
+  estimator: {mean: 0.45, max: 0.60}  # mean: what the sensors allow (the reference estimator: up to 0.36 m)

@@ -6,6 +6,7 @@
 
 #include "bench/actuation.hpp"
 #include "common/error.hpp"
+#include "plant/sensors/sensor_suite.hpp"
 
 namespace hil::bench {
 namespace {
@@ -15,6 +16,7 @@ using fwif::Group;
 struct Feed {
   fwif::Catalogue cat = fwif::Catalogue::robot();
   plant::PlantDef plant;
+  sensors::SensorSuiteDef sensors;
   plant::Truth truth;
   std::vector<fwif::CanFrame> frames;  // stable storage for the frames decoded below
   std::vector<DecodedFrame> decoded;
@@ -22,7 +24,7 @@ struct Feed {
   std::vector<fwif::CanFrame> sensor_frames;  // what the firmware was sent at the stop
   FirmwareState state;
 
-  CheckContext context() const { return {cat, plant}; }
+  CheckContext context() const { return {cat, plant, sensors}; }
   Feed() {
     truth.storage.track_capacity = 8;
     frames.reserve(100000);
