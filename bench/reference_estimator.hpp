@@ -54,9 +54,7 @@ class ReferenceEstimator {
 
   // True once a GNSS fix and a heading have started the filter.
   bool started() const { return started_; }
-  Pose2 pose() const;               // at the last observe()
-  double speed() const { return x_(kV); }  // m/s, forward
-  double gyroBias() const { return x_(kB); }  // rad/s
+  Pose2 pose() const;  // at the last observe()
 
  private:
   static constexpr int kN = 7;

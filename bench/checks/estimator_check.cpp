@@ -74,15 +74,19 @@ class EstimatorCheck final : public Check {
     if (position_.n == 0) fail(r_, end, "no pose estimate after boot");
     judgeMean(end, "mean pose error", position_.mean(), def_.mean, "m");
     judgeMean(end, "mean heading error", heading_.mean(), def_.heading_mean, "rad");
+    // Relative budgets over the estimates the reference could be compared at (it starts with its
+    // first GNSS fix and heading).
     std::string reference_note;
-    if (ref_position_.n > 0 && ref_position_.n == position_.n) {
-      judgeRelative(end, "mean pose error", position_.mean(), ref_position_.mean(), def_.ratio, def_.margin, "m");
-      judgeRelative(end, "mean heading error", heading_.mean(), ref_heading_.mean(), def_.heading_ratio,
+    if (ref_position_.n > 0) {
+      judgeRelative(end, "mean pose error", paired_position_.mean(), ref_position_.mean(), def_.ratio, def_.margin, "m");
+      judgeRelative(end, "mean heading error", paired_heading_.mean(), ref_heading_.mean(), def_.heading_ratio,
                     def_.heading_margin, "rad");
+      if (ref_position_.n < position_.n)
+        reference_note = "; reference compared at " + std::to_string(ref_position_.n) + " of them";
     } else {
-      reference_note = "; reference not started at every estimate (no GNSS fix or heading): relative budgets not judged";
+      reference_note = "; no reference estimate (no GNSS fix or heading): relative budgets not judged";
     }
-    if (motion_.n > 0 && ref_motion_.n == motion_.n)
+    if (motion_.n > 0)
       judgeRelative(end, "motion RMS error", motion_.rms(), ref_motion_.rms(), def_.motion_ratio, def_.motion_margin, "m");
     else
       reference_note += "; no complete window: motion not judged";
@@ -127,6 +131,8 @@ class EstimatorCheck final : public Check {
     flagOnce(heading_flagged_, h > def_.heading_max, o.t, "heading error %.4f rad", h, frame);
     if (!reference_.started()) return;
     const Pose2 ref = reference_.pose();
+    paired_position_.add(e, o.t);
+    paired_heading_.add(h, o.t);
     ref_position_.add((ref.position - truth.position).norm(), o.t);
     ref_heading_.add(headingError(ref.heading, truth.heading), o.t);
     const Anchor now{o.t, est.position, ref.position, truth.position};
@@ -169,7 +175,9 @@ class EstimatorCheck final : public Check {
   ReferenceEstimator reference_;
   CheckResult r_;
   bool position_flagged_ = false, heading_flagged_ = false;
-  ErrorStat position_, heading_, ref_position_, ref_heading_;
+  ErrorStat position_, heading_;                  // every estimate after boot
+  ErrorStat paired_position_, paired_heading_;    // those the reference was there for
+  ErrorStat ref_position_, ref_heading_;
   MotionStat motion_, ref_motion_;
   std::optional<Anchor> anchor_;
 };
