@@ -21,6 +21,7 @@ hil_add_module(bench
     firmware_attachment.cpp
     firmware_process.cpp
     outcome.cpp
+    reference_estimator.cpp
     reference_route.cpp
     report.cpp
     run.cpp

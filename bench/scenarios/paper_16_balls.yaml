@@ -13,4 +13,4 @@ checks:
   # min_speed_rate: the reference firmware's lowest over seeds 1-10 is 0.670 (seed 8); 0.05 below it
   mission: {v0: 0.5, t_limit: true, min_speed_rate: 0.62}
   serve: {clearing_radius: 1.0, max_duration: 20 s}
-  estimator: {mean: 0.30, max: 0.60}
+  estimator: {mean: 0.45, max: 0.60}  # mean: what the sensors allow (the reference estimator: up to 0.36 m)

@@ -11,6 +11,7 @@
 #include "bench/firmware_state.hpp"
 #include "firmware_iface/catalogue.hpp"
 #include "plant/plant_def.hpp"
+#include "plant/sensors/sensor_suite.hpp"
 
 namespace hil::bench::test_feed {
 
@@ -19,6 +20,7 @@ using fwif::Group;
 struct Feed {
   fwif::Catalogue cat = fwif::Catalogue::robot();
   plant::PlantDef plant;
+  sensors::SensorSuiteDef sensors;
   plant::Truth truth;
   std::vector<fwif::CanFrame> frames;  // stable storage for the frames decoded below
   std::vector<DecodedFrame> decoded;
@@ -27,7 +29,7 @@ struct Feed {
   FirmwareState state;
   SimTime wakeup = SimTime::max();  // what the firmware asked for at the stop
 
-  CheckContext context() const { return {cat, plant}; }
+  CheckContext context() const { return {cat, plant, sensors}; }
   Feed() {
     truth.storage.track_capacity = 8;
     frames.reserve(100000);
