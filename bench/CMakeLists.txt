@@ -14,6 +14,7 @@ hil_add_module(bench
     campaign_db.cpp
     campaign_report.cpp
     campaign_runner.cpp
+    catalogue_spec.cpp
     checks/check.cpp
     checks/collected_route.cpp
     ${CHECK_SOURCES}

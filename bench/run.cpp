@@ -53,7 +53,12 @@ RunResult runScenario(const Scenario& s, const RunOptions& opt) {
   const auto wall_start = std::chrono::steady_clock::now();
   RunResult r;
   if (!opt.out.empty()) std::filesystem::create_directories(opt.out);
-  const fwif::Catalogue catalogue = fwif::Catalogue::robot();
+  LoadedCatalogue loaded = loadCatalogue(s.catalogue);
+  const fwif::Catalogue& catalogue = loaded.catalogue;
+  r.dbc = loaded.dbc;
+  r.signal_map = loaded.signal_map;
+  r.catalogue_hash = loaded.hash;
+  r.dbc_warnings = std::move(loaded.warnings);
   AttachedFirmware firmware(s.firmware, opt.out);
   r.firmware = firmware.identity();
   r.firmware_hash = firmware.hash();

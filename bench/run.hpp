@@ -28,6 +28,9 @@ struct RunResult {
   std::uint64_t stops = 0;
   std::string firmware;              // what ran, in words
   std::uint64_t firmware_hash = 0;   // FNV-1a of the firmware's executable (the bench's own, in-process)
+  std::string dbc, signal_map;       // the catalogue the run spoke, in words
+  std::uint64_t catalogue_hash = 0;  // FNV-1a of the DBC's text, then the map's
+  std::vector<std::string> dbc_warnings;  // irregularities the DBC reader tolerated, file:line:column
   Trajectory trajectory;
   std::vector<faults::AppliedWindow> fault_windows;  // every fault window that opened
 };

@@ -90,6 +90,11 @@ std::string reportJson(const Scenario& s, const RunResult& r) {
   j["scenario"] = {{"name", s.name}, {"description", s.description}, {"files", s.files}, {"hash", hexHash(s.hash)}};
   j["seed"] = s.loop.seed;
   j["firmware"] = {{"identity", r.firmware}, {"hash", hexHash(r.firmware_hash)}};
+  j["catalogue"] = {{"dbc", r.dbc},
+                    {"signal_map", r.signal_map},
+                    {"strict", s.catalogue.strict},
+                    {"hash", hexHash(r.catalogue_hash)},
+                    {"warnings", r.dbc_warnings}};
   j["sim_time_s"] = r.reached.toSeconds();
   j["wall_time_s"] = r.wall_seconds;
   j["real_time_factor"] = realTimeFactor(r);
@@ -124,6 +129,14 @@ ReportedRun parseReport(std::string_view text, const std::string& name) {
   const Fields fw{top.object("firmware"), name, "firmware."};
   out.firmware = fw.string("identity");
   out.firmware_hash = fw.string("hash");
+  const Fields cat{top.object("catalogue"), name, "catalogue."};
+  out.catalogue = cat.string("dbc") + " + " + cat.string("signal_map");
+  out.catalogue_hash = cat.string("hash");
+  cat.boolean("strict");
+  for (const Json& w : cat.array("warnings")) {
+    if (!w.is_string()) cat.fail("warnings", "expected a list of strings");
+    out.dbc_warnings.push_back(w.get<std::string>());
+  }
   out.sim_s = top.number("sim_time_s");
   const std::set<std::string> ran = readChecks(top, out.summary);
   for (const ComparedMetric& c : comparedMetrics())

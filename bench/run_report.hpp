@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "bench/outcome.hpp"
 #include "bench/run.hpp"
@@ -26,6 +27,8 @@ struct ReportedRun {
   RunSummary summary;  // verdict, failed checks, flattened metrics
   std::string reason;
   std::string firmware, firmware_hash;  // identity in words, FNV-1a hex of its executable
+  std::string catalogue, catalogue_hash;  // "DBC + signal map" in words, FNV-1a hex of their texts
+  std::vector<std::string> dbc_warnings;  // what the DBC reader tolerated, file:line:column
   double sim_s = 0.0;                   // simulated time reached
 };
 

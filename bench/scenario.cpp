@@ -34,7 +34,12 @@ void readInto(Scenario& s, const std::string& text, const std::string& file, con
   h.u64(s.hash);
   h.str(text);
   s.hash = h.digest();
+  const CatalogueSpec before = s.catalogue;
   root.read(s);
+  // A path is relative to the file that sets it, not to whichever file extends that one.
+  for (auto [path, old] : {std::pair{&s.catalogue.dbc, &before.dbc}, std::pair{&s.catalogue.signal_map, &before.signal_map}})
+    if (*path != *old && !path->empty() && std::filesystem::path(*path).is_relative())
+      *path = std::filesystem::absolute(dir / *path).lexically_normal().string();
 }
 
 }  // namespace

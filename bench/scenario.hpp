@@ -10,6 +10,7 @@
 #include <string_view>
 #include <vector>
 
+#include "bench/catalogue_spec.hpp"
 #include "bench/checks/check_list.hpp"
 #include "bench/closed_loop.hpp"
 
@@ -34,6 +35,7 @@ struct Scenario {
   SimTime end_after_standby = SimTime::s(3);  // how long to watch a robot that reports Standby
   ClosedLoopDef loop;                  // plant, sensors, lockstep, faults and the run's one seed
   FirmwareSpec firmware;
+  CatalogueSpec catalogue;             // the firmware's DBC and signal map (default: the built-in robot.dbc)
   ChecksDef checks;
   std::vector<std::string> files;      // the files read, base first
   std::uint64_t hash = 0;              // FNV-1a of their texts, in order
@@ -52,6 +54,7 @@ struct Scenario {
     a.field("end_after_standby", end_after_standby, "", "how long to watch a robot that reports Standby");
     a.field("firmware", firmware, "", "reference (in-process), or exec:PROGRAM ARGS ({link}: the link's URL)");
     a.field("link", firmware.link, "", "exec only: unix, unix?spin_us=50 (both ends spin), socketcan://vcan0");
+    a.section("catalogue", catalogue, "the firmware's messages: its DBC and signal map");
     a.section("lockstep", "the lockstep protocol", [&](auto& l) {
       l.field("step_timeout", loop.lockstep.step_timeout, "", "wall-clock wait for STEP_DONE before the verdict is hang");
     });

@@ -3,8 +3,13 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include "bench/report.hpp"
+#include "bench/run_report.hpp"
+#include "common/error.hpp"
 #include "common/text_file.hpp"
+#include "firmware_iface/robot_dbc.hpp"
 
 namespace hil::bench {
 namespace {
@@ -134,6 +139,61 @@ TEST(Run, AProgramThatCannotStartIsBadInput) {
   Scenario s = scripted("");
   s.firmware = parseFirmwareSpec("exec:/nonexistent/firmware");
   EXPECT_THROW(runScenario(s, {}), ConfigError);
+}
+
+}  // namespace
+}  // namespace hil::bench
+
+namespace hil::bench {
+namespace {
+
+// robot.dbc as a user's hand-edited copy: its node list continued on a second line.
+std::filesystem::path irregularRobotDbc(const std::filesystem::path& dir) {
+  std::string text(fwif::robotDbcText());
+  const std::size_t at = text.find("BU_: Bench Firmware");
+  text.replace(at, 19, "BU_: Bench\n  Firmware");
+  std::filesystem::create_directories(dir / "dbc");
+  const auto path = dir / "dbc" / "ours.dbc";
+  std::ofstream(path) << text;
+  return path;
+}
+
+TEST(Run, AScenarioSpeaksItsOwnDbcLenientlyAndReportsWhatWasTolerated) {
+  const auto dir = outDir("own_dbc");
+  irregularRobotDbc(dir);
+  // Relative to the file that sets it: the scenario is one folder up from the DBC.
+  const Scenario s = parseScenario("extends: " HIL_SOURCE_DIR "/bench/scenarios/smoke.yaml\nduration: 20 s\ncatalogue: {dbc: dbc/ours.dbc}\n",
+                                   (dir / "s.yaml").string(), dir);
+  EXPECT_EQ(s.catalogue.dbc, (dir / "dbc" / "ours.dbc").lexically_normal().string());
+  const RunResult r = runScenario(s, {dir / "out", false});
+  EXPECT_EQ(check(r, "protocol").passed, true);
+  ASSERT_EQ(r.dbc_warnings.size(), 1u);
+  EXPECT_NE(r.dbc_warnings[0].find("ours.dbc:13:3: node-list-continued"), std::string::npos) << r.dbc_warnings[0];
+  writeReports(s, r, dir / "out");
+  const ReportedRun back = readReport(dir / "out" / "report.json");
+  EXPECT_EQ(back.dbc_warnings, r.dbc_warnings);
+  EXPECT_NE(back.catalogue.find("ours.dbc + robot.dbc's default map"), std::string::npos) << back.catalogue;
+
+  Scenario strict = s;
+  strict.catalogue.strict = true;
+  try {
+    runScenario(strict, {dir / "strict", false});
+    FAIL() << "a strict catalogue took an irregular DBC";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.key(), "catalogue.dbc");
+    EXPECT_NE(std::string(e.what()).find("ours.dbc:13:3"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Run, AnUnreadableDbcIsBadInputNamingTheKey) {
+  Scenario s = shipped("smoke.yaml");
+  s.catalogue.dbc = "/nonexistent/robot.dbc";
+  try {
+    runScenario(s, {outDir("no_dbc"), false});
+    FAIL() << "ran without its DBC";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.key(), "catalogue.dbc");
+  }
 }
 
 }  // namespace
