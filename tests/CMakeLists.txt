@@ -200,6 +200,12 @@ add_test(NAME HilbenchCommandLineReportsAndExitStatuses
           $<TARGET_FILE:hil_scripted_firmware>)
 set_tests_properties(HilbenchCommandLineReportsAndExitStatuses PROPERTIES LABELS bench)
 
+# Every shipped scenario and the mutation suite's own, seeds 1-10, with the reference firmware
+# (about a minute on 2 cores): the checks' budgets must hold for the firmware they were set from.
+add_test(NAME ReferenceFirmwarePassesEveryScenarioForSeeds1To10
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench/reference_sweep.sh $<TARGET_FILE:hilbench> ${PROJECT_SOURCE_DIR})
+set_tests_properties(ReferenceFirmwarePassesEveryScenarioForSeeds1To10 PROPERTIES LABELS "bench;sweep" TIMEOUT 900)
+
 # SocketCAN, inside a small VM (scripts/vcan-vm): this machine's kernel has no AF_CAN. Exit 77
 # (skipped, with the reason) where QEMU or the Debian kernel package cannot be had.
 add_test(NAME VcanTransportContractOnSocketCan
