@@ -36,7 +36,7 @@ class RouteCheck final : public Check {
     double shortest = 0.0;  // each collected trip in its best order
     for (const std::vector<Eigen::Vector2d>& trip : route_.trips()) shortest += shortestTrip(trip, Eigen::Vector2d::Zero());
     const double order_ratio = shortest > 0.0 ? route_.routeMetres() / shortest : 1.0;
-    char b[200];
+    char b[300];
     if (order_ratio > def_.max_order_ratio) {
       std::snprintf(b, sizeof b, "s_p %.2f m is %.2f x its trips in their best order (%.2f m)", route_.routeMetres(), order_ratio, shortest);
       fail(r_, end, b);

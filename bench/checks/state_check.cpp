@@ -46,9 +46,10 @@ class StateCheck final : public Check {
  public:
   explicit StateCheck(const StateCheckDef& def) : def_(def) {
     r_.name = StateCheckDef::kName;
-    char b[200];
-    std::snprintf(b, sizeof b, "BallsStored between the balls in the track and in the robot (outside Serve) within %.1f s; BallsRemaining <= balls on the floor + %d within %.1f s; "
-                  "Standby within %.0f s of a clear field",
+    char b[320];
+    std::snprintf(b, sizeof b,
+                  "BallsStored between the balls in the track and in the robot (outside Serve) within %.1f s; "
+                  "BallsRemaining <= balls on the floor + %d within %.1f s; Standby within %.0f s of a clear field",
                   def.stored_debounce.toSeconds(), def.remaining_slack, def.remaining_debounce.toSeconds(), def.standby_within.toSeconds());
     r_.budget = b;
   }
