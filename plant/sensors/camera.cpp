@@ -25,6 +25,7 @@ void StereoCameraDef::validate(const std::string& at) const {
   v.check(pitch > -0.5 * kPi && pitch < 0.5 * kPi, "pitch", "must be in (-π/2, π/2)", pitch);
   v.check(max_range > 0.0, "max_range", "must be > 0", max_range);
   v.check(pixel_noise >= 0.0, "pixel_noise", "must be >= 0", pixel_noise);
+  v.check(clutter_rate >= 0.0 && clutter_rate <= 16.0, "clutter_rate", "must be in [0, 16] per frame", clutter_rate);
   v.check(miss_near >= 0.0 && miss_near <= 1.0, "miss_near", "must be in [0, 1]", miss_near);
   v.check(miss_far >= 0.0 && miss_far <= 1.0, "miss_far", "must be in [0, 1]", miss_far);
   v.check(ghost_rate >= 0.0 && ghost_rate <= 100.0, "ghost_rate", "must be in [0, 100]", ghost_rate);
@@ -166,6 +167,31 @@ void StereoCamera::addGhosts(Rng& rng, std::vector<CameraDetection>& out) const 
   }
 }
 
+// Clutter (a scrap of paper, a bottle cap) looks like a ball lying on the floor: unlike a ghost it
+// is consistent in both images, so a ground-plane gate passes it, and only its never recurring at
+// one place tells it from a ball. Drawn only when clutter_rate > 0, so other runs keep their noise.
+void StereoCamera::addClutter(Rng& rng, std::vector<CameraDetection>& out) const {
+  if (def_.clutter_rate <= 0.0) return;
+  const CameraIntrinsics& in = def_.intrinsics;
+  for (double clock = rng.exponential(def_.clutter_rate); clock < 1.0; clock += rng.exponential(def_.clutter_rate)) {
+    const double x = def_.mount.x() + rng.uniform(0.5, def_.max_range), y = rng.uniform(-1.0, 1.0) * x;
+    const Eigen::Vector3d body{x, y, ball_radius_};
+    const Eigen::Vector3d l = toCamera(body, true), r = toCamera(body, false);
+    if (l.z() < 0.05 || l.norm() > def_.max_range) continue;
+    const Eigen::Vector2d pl = project(l), pr = project(r);
+    const auto inImage = [&](const Eigen::Vector2d& p) { return p.x() >= 0.0 && p.x() < in.width && p.y() >= 0.0 && p.y() < in.height; };
+    if (!inImage(pl) || !inImage(pr)) continue;
+    CameraDetection c;
+    c.u_left = pl.x();
+    c.v_left = pl.y();
+    c.u_right = pr.x();
+    c.v_right = pr.y();
+    c.radius_px = in.fx * ball_radius_ / l.norm();
+    c.confidence = rng.uniform(0.3, 0.8);
+    out.push_back(c);
+  }
+}
+
 CameraFrame StereoCamera::sample(const plant::Truth& truth, SimTime t, Rng& rng) {
   std::vector<Candidate> visible;
   findVisible(truth, visible);
@@ -194,6 +220,7 @@ CameraFrame StereoCamera::sample(const plant::Truth& truth, SimTime t, Rng& rng)
     if (!missed) frame.detections.push_back(d);
   }
   addGhosts(rng, frame.detections);
+  addClutter(rng, frame.detections);
   std::stable_sort(frame.detections.begin(), frame.detections.end(),
                    [](const CameraDetection& a, const CameraDetection& b) { return a.confidence > b.confidence; });
   if (frame.detections.size() > static_cast<std::size_t>(def_.max_detections))

@@ -47,6 +47,7 @@ struct StereoCameraDef {
   double miss_near = 0.02;            // miss probability of a ball next to the robot
   double miss_far = 0.5;              // ... at max_range (quadratic in between)
   double ghost_rate = 0.05;           // false detections per frame (Poisson mean)
+  double clutter_rate = 0.0;          // ball-like floor clutter per frame (Poisson mean), never twice at one place
   int max_detections = 16;            // the detector reports the most confident ones
   double body_height = 0.20;          // m, the robot's body (its footprint up to here) hides what is behind it
 
@@ -59,6 +60,8 @@ struct StereoCameraDef {
     a.field("miss_near", miss_near, "", "miss probability of a ball next to the robot");
     a.field("miss_far", miss_far, "", "… at max_range (quadratic in between)");
     a.field("ghost_rate", ghost_rate, "1/frame", "false detections per frame (Poisson mean)");
+    a.field("clutter_rate", clutter_rate, "1/frame",
+            "ball-like floor clutter per frame (Poisson mean): consistent in both images, never twice at one place");
     a.field("max_detections", max_detections, "", "per frame, the most confident ones");
   }
 
@@ -105,6 +108,7 @@ class StereoCamera {
   bool hiddenByBody(const Eigen::Vector3d& ball_body, bool left) const;
   void projectAll(const std::vector<Candidate>& c, bool left, std::vector<Eigen::Vector2d>& px) const;
   void addGhosts(Rng& rng, std::vector<CameraDetection>& out) const;
+  void addClutter(Rng& rng, std::vector<CameraDetection>& out) const;
 
   StereoCameraDef def_;
   plant::ChassisDef chassis_;

@@ -215,6 +215,26 @@ TEST(StereoCamera, GhostsAppearAtTheirRateAndNameNoBall) {
   EXPECT_NEAR(static_cast<double>(ghosts) / n, 0.5, 0.03);
 }
 
+TEST(StereoCamera, ClutterIsConsistentWithTheFloorInBothImagesAndNamesNoBall) {
+  StereoCameraDef def = exactCamera();
+  def.pitch = 0.0;  // then v is the same in both images and the disparity gives the depth directly
+  def.clutter_rate = 2.0;
+  StereoCamera cam(def, plant::ChassisDef{}, kR);
+  Rng rng(9);
+  int n = 0;
+  for (int i = 0; i < 2000; ++i)
+    for (const CameraDetection& d : cam.sample(truthWith({}), SimTime::zero(), rng).detections) {
+      ++n;
+      EXPECT_EQ(d.truth_id, plant::kNoBall);
+      EXPECT_NEAR(d.v_left, d.v_right, 1e-9);
+      // A point at ball height on the floor: its image row and its disparity agree on the depth.
+      const double depth = def.intrinsics.fx * def.baseline / (d.u_left - d.u_right);
+      const double drop = def.height - kR;  // m below the optical centre
+      EXPECT_NEAR(d.v_left, def.intrinsics.cy + def.intrinsics.fy * drop / depth, 1e-6);
+    }
+  EXPECT_GT(n, 1000);  // about 2 per frame, less those off the image
+}
+
 TEST(StereoCamera, ReportsAtMostItsCapMostConfidentFirst) {
   StereoCameraDef def = exactCamera();
   def.max_detections = 5;
