@@ -172,7 +172,14 @@ ReferenceRoute referenceRoute(std::span<const Eigen::Vector2d> balls, const Eige
 }
 
 double shortestTrip(std::span<const Eigen::Vector2d> balls, const Eigen::Vector2d& clearing) {
-  return balls.empty() ? 0.0 : referenceRoute(balls, clearing, static_cast<int>(balls.size())).length;
+  if (balls.empty()) return 0.0;
+  // Held–Karp is exact from any start order: the multi-start search is only needed beyond it.
+  if (balls.size() > static_cast<std::size_t>(kExactTrip)) return referenceRoute(balls, clearing, static_cast<int>(balls.size())).length;
+  const Distances d(balls, clearing);
+  Tour trip(balls.size());
+  for (std::size_t k = 0; k < trip.size(); ++k) trip[k] = static_cast<int>(k) + 1;
+  exactOrder(d, trip);
+  return tripLength(d, trip.data(), trip.data() + trip.size());
 }
 
 double routeLength(std::span<const Eigen::Vector2d> balls, const Eigen::Vector2d& clearing, const std::vector<std::vector<int>>& trips) {

@@ -58,6 +58,8 @@ struct StorageTruth {
   double start_distance = 0.0; // m, true range of the track-start laser to the nearest ball (small ⇒ full)
   double end_distance = 0.0;   // m, true range of the track-end laser (small ⇒ a ball waits to be served)
   bool collector_blocked = false;  // storage cannot take another ball: the brush pushes instead
+
+  int aboard() const { return in_collector + in_turntable + in_track + in_channel; }  // every ball the robot holds
 };
 
 struct MechanismTruth {

@@ -81,7 +81,7 @@ class Demo {
     const bool short_reading = s.start_distance < plant_.def().storage.start_gap + plant_.def().ball.radius;
     full_since_ = short_reading ? std::min(full_since_, t.time) : SimTime::max();
     const bool full = t.time - full_since_ >= SimTime::ms(400);
-    const int aboard = s.in_collector + s.in_turntable + s.in_track + s.in_channel;
+    const int aboard = s.aboard();
     switch (mode_) {
       case Mode::Collect:
         if (const auto target = nearestBall(t, t.chassis.pose.position); target && !full) {

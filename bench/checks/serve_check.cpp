@@ -14,8 +14,6 @@
 namespace hil::bench {
 namespace {
 
-int stored(const plant::StorageTruth& s) { return s.in_collector + s.in_turntable + s.in_track + s.in_channel; }
-
 class ServeCheck final : public Check {
  public:
   explicit ServeCheck(const ServeCheckDef& def) : def_(def) {
@@ -57,7 +55,7 @@ class ServeCheck final : public Check {
         fail(r_, o.t, b);
       }
     }
-    if (serving_ && feed_ && stored(o.truth.storage) == 0) {
+    if (serving_ && feed_ && o.truth.storage.aboard() == 0) {
       if (!empty_since_) empty_since_ = o.t;
       if (o.t - *empty_since_ > def_.empty_running && !flagged_empty_) {
         flagged_empty_ = true;
@@ -102,7 +100,7 @@ class ServeCheck final : public Check {
       fail(r_, o.t, b, d.frame);
     }
     const plant::StorageTruth& s = o.truth.storage;
-    if (stored(s) == 0) fail(r_, o.t, "serve started with nothing stored", d.frame);
+    if (s.aboard() == 0) fail(r_, o.t, "serve started with nothing stored", d.frame);
     if (def_.require_full && s.in_track < s.track_capacity) {
       std::snprintf(b, sizeof b, "serve started with %d of %d balls in the track", s.in_track, s.track_capacity);
       fail(r_, o.t, b, d.frame);

@@ -35,12 +35,10 @@ class Disagreement {
   bool flagged_ = false;
 };
 
-int ballsInRobot(const plant::StorageTruth& s) { return s.in_collector + s.in_turntable + s.in_track + s.in_channel; }
-
 // What BallsStored may truthfully say: at least what the track laser can see, at most what the
 // robot really holds (a ball on the ramp or the turntable is known only to a firmware that
 // counted it going in).
-bool storedPlausible(int stored, const plant::StorageTruth& s) { return stored >= s.in_track && stored <= ballsInRobot(s); }
+bool storedPlausible(int stored, const plant::StorageTruth& s) { return stored >= s.in_track && stored <= s.aboard(); }
 
 class StateCheck final : public Check {
  public:
@@ -55,7 +53,7 @@ class StateCheck final : public Check {
   }
 
   void observe(const Observation& o) override {
-    const int held = ballsInRobot(o.truth.storage), floor = static_cast<int>(o.truth.floor.size());
+    const int held = o.truth.storage.aboard(), floor = static_cast<int>(o.truth.floor.size());
     const bool clear = held == 0 && floor == 0 && o.truth.flying.empty();
     if (!clear) {
       clear_since_.reset();

@@ -167,6 +167,11 @@ void StereoCamera::addGhosts(Rng& rng, std::vector<CameraDetection>& out) const 
   }
 }
 
+bool StereoCamera::inImage(const Eigen::Vector2d& px) const {
+  const CameraIntrinsics& in = def_.intrinsics;
+  return px.x() >= 0.0 && px.x() < in.width && px.y() >= 0.0 && px.y() < in.height;
+}
+
 // Clutter (a scrap of paper, a bottle cap) looks like a ball lying on the floor: unlike a ghost it
 // is consistent in both images, so a ground-plane gate passes it, and only its never recurring at
 // one place tells it from a ball. Drawn only when clutter_rate > 0, so other runs keep their noise.
@@ -179,7 +184,6 @@ void StereoCamera::addClutter(Rng& rng, std::vector<CameraDetection>& out) const
     const Eigen::Vector3d l = toCamera(body, true), r = toCamera(body, false);
     if (l.z() < 0.05 || l.norm() > def_.max_range) continue;
     const Eigen::Vector2d pl = project(l), pr = project(r);
-    const auto inImage = [&](const Eigen::Vector2d& p) { return p.x() >= 0.0 && p.x() < in.width && p.y() >= 0.0 && p.y() < in.height; };
     if (!inImage(pl) || !inImage(pr)) continue;
     CameraDetection c;
     c.u_left = pl.x();
@@ -201,9 +205,6 @@ CameraFrame StereoCamera::sample(const plant::Truth& truth, SimTime t, Rng& rng)
 
   CameraFrame frame{{t, t + def_.rate.latency, seq_++}, {}};
   const CameraIntrinsics& in = def_.intrinsics;
-  auto inImage = [&](const Eigen::Vector2d& p) {
-    return p.x() >= 0.0 && p.x() < in.width && p.y() >= 0.0 && p.y() < in.height;
-  };
   for (std::size_t i = 0; i < visible.size(); ++i) {
     if (!inImage(left_px[i]) || !inImage(right_px[i])) continue;
     const double range = visible[i].left.norm() / def_.max_range;  // 0 … 1

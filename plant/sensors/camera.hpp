@@ -109,6 +109,7 @@ class StereoCamera {
   void projectAll(const std::vector<Candidate>& c, bool left, std::vector<Eigen::Vector2d>& px) const;
   void addGhosts(Rng& rng, std::vector<CameraDetection>& out) const;
   void addClutter(Rng& rng, std::vector<CameraDetection>& out) const;
+  bool inImage(const Eigen::Vector2d& px) const;
 
   StereoCameraDef def_;
   plant::ChassisDef chassis_;
