@@ -36,6 +36,18 @@ int Mission::ballsStored() const {
   return collected_in_trip_ > in_track ? collected_in_trip_ : in_track;
 }
 
+// The map's count leads the laser's by the ramp, the turntable and the roll down the track. Once
+// no ball has been driven over for longer than one takes to come in and the start range holds
+// still, the laser is the truth: a ball mapped twice, or pushed aside instead of taken, must not
+// stay counted (it ended trips early and misreported BallsStored for up to 45 s). A full track
+// is the exception: balls may wait in the turntable, out of the laser's sight.
+void Mission::settleCount(std::uint64_t now_us) {
+  const int in_track = track_.ballsInTrack();
+  if (collected_in_trip_ > in_track && track_.startSettled() && !track_.full(now_us) &&
+      elapsedUs(now_us, last_taken_us_) > kCountSettleUs)
+    collected_in_trip_ = in_track;
+}
+
 int Mission::capacityLeft() const {
   const int left = c_.storage.trip_capacity - ballsStored();
   return left > 1 ? left : 1;
@@ -58,6 +70,7 @@ MissionOutputs Mission::update(const MissionInputs& in) {
   }
   flags_ = static_cast<std::uint8_t>(flags_ & ~(kFlagTrackFull | kFlagTargetVisible));
   if (track_.full(in.now_us)) flags_ |= kFlagTrackFull;
+  settleCount(in.now_us);
   switch (state_) {
     case msg::State::Boot:
       if (in.pose_ready) enter(msg::State::Scan, in.now_us);
@@ -134,11 +147,15 @@ bool Mission::nextTarget(std::uint64_t now_us) {
 MissionOutputs Mission::collect(const MissionInputs& in) {
   const float c = std::cos(in.yaw), s = std::sin(in.yaw);
   const MissionConfig& m = c_.mission;
-  collected_in_trip_ += map_.collect([&](Point p) {
+  const int taken = map_.collect([&](Point p) {
     const float dx = p.x - in.pos.x, dy = p.y - in.pos.y;
     const float fwd = c * dx + s * dy, left = -s * dx + c * dy;
     return fwd >= m.capture_x_min && fwd <= m.capture_x_max && std::fabs(left) <= m.capture_half_width;
   });
+  if (taken > 0) {
+    collected_in_trip_ += taken;
+    last_taken_us_ = in.now_us;
+  }
   if (exploring_) return explore(in);
   const bool trip_over = !nextTarget(in.now_us);
   if (trip_over && ballsStored() == 0) {  // nothing collected (all skipped or gone): no serve

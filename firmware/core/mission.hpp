@@ -51,7 +51,11 @@ class Mission {
 
   msg::State state() const { return state_; }
   int trip() const { return trip_; }
-  int ballsStored() const;
+  int ballsStored() const;  // balls aboard: the map's count until the start laser's has settled
+  // µs after the last ball driven over before the start laser's settled count may overrule the
+  // map's: the ramp (0.3 s) and a turntable notch (0.5 s) put a real ball on the track by then,
+  // where it keeps the start range moving until it has rolled to rest.
+  static constexpr std::uint64_t kCountSettleUs = 2000000;
   int ballsRemaining() const { return map_.confirmedCount(); }
   std::uint8_t flags() const { return flags_; }
   // The current trip's planned length (m), origin → balls → origin; 0 before the first plan.
@@ -70,6 +74,7 @@ class Mission {
   void startPlan();
   bool nextTarget(std::uint64_t now_us);
   int capacityLeft() const;
+  void settleCount(std::uint64_t now_us);
 
   RobotConfig c_;
   BallMap& map_;
@@ -84,6 +89,7 @@ class Mission {
   std::uint8_t flags_ = 0;
   int trip_ = 0;
   int collected_in_trip_ = 0;
+  std::uint64_t last_taken_us_ = 0;  // the last ball driven over, by the map
 
   // Scan: turn in place one full turn.
   float scan_turned_ = 0.0f, scan_last_yaw_ = 0.0f;

@@ -32,6 +32,8 @@ class TrackMonitor {
   }
   // Balls lying in the track by the start laser (0 until it has read).
   int ballsInTrack() const;
+  // True when the start range has held still since its last change: no ball is rolling in.
+  bool startSettled() const { return settled_ >= 0.0f && settled_ == candidate_; }
 
  private:
   static constexpr std::uint64_t kNever = ~0ULL;

@@ -29,6 +29,7 @@ struct Rig {
   bool start_laser_override = false;
   float start_override = 0.0f;
   bool end_laser_dead = false;
+  int lose_next = 0;  // balls the mission's map collects that are pushed aside, not taken in
 
   explicit Rig(RobotConfig config) : c(config) {
     track = std::make_unique<TrackMonitor>(c.storage);
@@ -51,7 +52,10 @@ struct Rig {
     if (!end_laser_dead) track->onEndRange(in_track > 0 ? 0.002f : 0.33f, true, t);
     out = mission->update({t, true, pos, yaw, command});
     command = msg::Command::None;
-    in_track += map.collected() - before;
+    for (int taken = map.collected() - before; taken > 0; --taken) {
+      if (lose_next > 0) --lose_next;
+      else ++in_track;
+    }
     if (in_track > c.storage.track_capacity) in_track = c.storage.track_capacity;
     if (out.feed && out.serve_wheel && in_track > 0 && t - last_served >= 500000) {
       --in_track;
@@ -130,6 +134,23 @@ TEST(Mission, ServesExactlyWhenFullAndOnlyAtTheClearingPoint) {
   ASSERT_TRUE(rig.runUntil(msg::State::Standby, 60.0))
       << static_cast<int>(rig.mission->state()) << " collected " << rig.map.collected() << " in track " << rig.in_track;
   EXPECT_EQ(rig.map.collected(), 10);
+}
+
+TEST(Mission, ABallDrivenOverButNeverTakenInStopsCountingOnceTheLaserHasSettled) {
+  Rig rig(noExploring());
+  rig.addBalls({{0.0f, 1.5f}, {0.0f, 4.5f}});
+  rig.lose_next = 1;  // the nearer ball is pushed aside: the map counts it, the track never sees it
+  ASSERT_TRUE(rig.runUntil(msg::State::Collect, 12.0));
+  while (rig.map.collected() == 0 && rig.t < 60000000) rig.step();
+  ASSERT_EQ(rig.map.collected(), 1);
+  EXPECT_EQ(rig.mission->ballsStored(), 1) << "the map's count leads the laser's";
+  const std::uint64_t taken = rig.t;
+  while (rig.t - taken < Mission::kCountSettleUs + rig.c.storage.full_debounce_us + 100000) rig.step();
+  ASSERT_EQ(rig.mission->state(), msg::State::Collect) << "still on the way to the second ball";
+  EXPECT_EQ(rig.in_track, 0);
+  EXPECT_EQ(rig.mission->ballsStored(), 0) << "the settled laser overrules a ball that never came in";
+  ASSERT_TRUE(rig.runUntil(msg::State::Return, 60.0));
+  EXPECT_EQ(rig.mission->ballsStored(), 1);
 }
 
 TEST(Mission, ABallRollingPastTheStartLaserDoesNotEndTheTrip) {
