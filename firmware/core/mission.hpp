@@ -54,8 +54,9 @@ class Mission {
   int ballsStored() const;  // balls aboard: the map's count until the start laser's has settled
   // µs after the last ball driven over before the start laser's settled count may overrule the
   // map's: the ramp (0.3 s) and a turntable notch (0.5 s) put a real ball on the track by then,
-  // where it keeps the start range moving until it has rolled to rest.
-  static constexpr std::uint64_t kCountSettleUs = 2000000;
+  // where it keeps the start range moving until it has rolled to rest. With the laser's 0.4 s
+  // stillness debounce a miscount lasts under 2 s (the bench's state check allows 2.5 s).
+  static constexpr std::uint64_t kCountSettleUs = 1500000;
   int ballsRemaining() const { return map_.confirmedCount(); }
   std::uint8_t flags() const { return flags_; }
   // The current trip's planned length (m), origin → balls → origin; 0 before the first plan.
