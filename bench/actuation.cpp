@@ -40,9 +40,8 @@ void applyFirmwareCommands(std::span<const DecodedFrame> frames, SimTime t, plan
     } else if (const auto m = d.as<fwif::views::MechCmd>()) {
       plant.commandMechanisms(at.mechanisms({m->brush, m->turntable, m->feed, m->serve_wheel}));
       ++state.mech_commands;
-    } else if (d.group != fwif::Group::FwState && d.group != fwif::Group::PoseEst && d.group != fwif::Group::LoopTiming &&
-               d.group != fwif::Group::MapBall) {
-      ++state.unknown_frames;  // not a firmware report either: a bench→firmware group coming back, a STEP_DONE
+    } else if (fwif::info(d.group).direction != fwif::Direction::FromFirmware || d.group == fwif::Group::StepDone) {
+      ++state.unknown_frames;  // not a firmware report either: a bench→firmware group coming back, a stale STEP_DONE
     }
   }
 }

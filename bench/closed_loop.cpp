@@ -31,6 +31,7 @@ ClosedLoop::ClosedLoop(const ClosedLoopDef& def, const fwif::Catalogue& catalogu
       lockstep_(link, catalogue, def.lockstep),
       faults_(validated(def.faults), def.seed, resetFrame(catalogue)),
       in_process_(in_process),
+      control_(catalogue.messageOf(fwif::Group::BenchControl)),
       step_(def.step) {
   faults_.attach(boundaries_);
 }
@@ -39,7 +40,7 @@ LoopEnd ClosedLoop::runUntil(SimTime end) {
   while (plant_.now() < end) {
     const SimTime t = plant_.now();
     // At most one stop per plant time: a firmware asking to wake "now" again cannot spin the bench.
-    if ((t >= wakeup_ || !inputs_.empty()) && t != exchanged_at_) {
+    if (stopDue(t) && t != exchanged_at_) {
       exchanged_at_ = t;
       const LoopEnd e = exchange(t);
       const bool ended = notifyTaps();  // also the stop at which the firmware failed
@@ -52,9 +53,16 @@ LoopEnd ClosedLoop::runUntil(SimTime end) {
   return LoopEnd::Reached;
 }
 
+bool ClosedLoop::stopDue(SimTime t) const {
+  if (t >= wakeup_) return true;
+  // Latched inputs wait for the wake-up; a firmware that asked for none still gets them when due,
+  // and a command (a reset reboots it) goes at once.
+  return !inputs_.empty() && (!lockstep_.latched() || wakeup_ == SimTime::max() || command_due_);
+}
+
 bool ClosedLoop::notifyTaps() {
-  const Observation o{stop_.t,         plant_.truth(),    stop_.events, stop_.decoded, stop_.to_firmware,
-                      stop_.undecodable, stop_.from_firmware, state_,          wakeup_};
+  const Observation o{stop_.t,           plant_.truth(),       stop_.events, stop_.decoded, stop_.to_firmware,
+                      stop_.undecodable, stop_.from_firmware, state_,       wakeup_,       stop_.latched};
   bool ends = false;
   for (StopTap* tap : taps_) {
     tap->observe(o);
@@ -70,11 +78,20 @@ void ClosedLoop::stepPlant() {
   const std::span<const sensors::SensorSample> published = sensors_.update(plant_.truth());
   samples_.assign(published.begin(), published.end());
   boundaries_.samples(plant_.now(), samples_);
-  for (const sensors::SensorSample& s : samples_) appendFrames(s, catalogue_, inputs_);
+  // Frames cross the to-firmware boundary when published, so a fault's timing is the same in
+  // either delivery; each keeps its publish time.
+  step_frames_.clear();
+  for (const sensors::SensorSample& s : samples_) appendFrames(s, catalogue_, step_frames_);
+  boundaries_.toFirmware(plant_.now(), step_frames_);
+  for (const fwif::CanFrame& f : step_frames_) {
+    inputs_.push_back({plant_.now(), f});
+    command_due_ = command_due_ || (control_ != nullptr && f.id == control_->id && f.extended == control_->extended);
+  }
 }
 
 LoopEnd ClosedLoop::exchange(SimTime t) {
-  boundaries_.toFirmware(t, inputs_);
+  stop_.latched = lockstep_.latched();
+  command_due_ = false;
   fwif::StepOutcome out;
   out.status = lockstep_.begin(t, inputs_);
   if (out.status == fwif::StepOutcome::Status::Done) {

@@ -1,8 +1,9 @@
 #pragma once
 // The closed loop: plant, sensors and a firmware on a link, in lockstep — the one run loop.
-// Each 1 ms plant step is followed by the sensors; the bench stops when a sample is published
-// or the firmware asked to wake, sends the frames due and SYNC(t), takes the firmware's frames
-// up to STEP_DONE(t) and applies its commands at t. Everything crosses the catalogue's codec,
+// Each 1 ms plant step is followed by the sensors; the bench stops when the firmware asked to
+// wake or, in exact delivery, when a sample is published; it sends the frames due (in latched
+// delivery those published since the last stop, with their times) and SYNC(t), takes the
+// firmware's frames up to STEP_DONE(t) and applies its commands at t. Everything crosses the catalogue's codec,
 // in-process too. What crosses passes the interceptors registered at each named boundary (the
 // scenario's faults first); every stop goes to the taps registered with the loop (checks,
 // logs, pictures, progress, end conditions). A firmware that stops answering or goes away
@@ -52,11 +53,12 @@ enum class LoopEnd : std::uint8_t {
 // the plant events since the previous stop; the taps see it as an Observation.
 struct StopRecord {
   SimTime t;
-  std::vector<fwif::CanFrame> to_firmware;
+  std::vector<fwif::TimedFrame> to_firmware;  // each with its publish time (t in exact delivery)
   std::vector<fwif::CanFrame> from_firmware;
   std::vector<DecodedFrame> decoded;
   std::vector<const fwif::CanFrame*> undecodable;
   std::span<const plant::PlantEvent> events;
+  bool latched = false;  // the inputs went latched, with TIME_MARKs
 };
 
 class ClosedLoop {
@@ -84,9 +86,11 @@ class ClosedLoop {
   const faults::FaultInjector& faults() const { return faults_; }
   SimTime lastReached() const { return lockstep_.lastReached(); }
   std::uint64_t stops() const { return lockstep_.exchanges(); }
+  const fwif::LockstepBench& lockstep() const { return lockstep_; }
 
  private:
   LoopEnd exchange(SimTime t);
+  bool stopDue(SimTime t) const;
   bool notifyTaps();  // true: a tap ends the run
   void stepPlant();
 
@@ -99,10 +103,13 @@ class ClosedLoop {
   std::vector<StopTap*> taps_;
   std::vector<sensors::SensorSample> samples_;  // this step's samples after the interceptors
   fwlink::LinkedFirmware* in_process_;
+  const fwif::Message* control_;  // BENCH_CONTROL's message: never latched
+  bool command_due_ = false;      // a BENCH_CONTROL is among inputs_
   SimTime step_;
   SimTime wakeup_ = SimTime::us(0);  // the firmware's next wake-up (first stop at t = 0)
   SimTime exchanged_at_ = SimTime::min();
-  std::vector<fwif::CanFrame> inputs_;
+  std::vector<fwif::CanFrame> step_frames_;  // published by the last plant step
+  std::vector<fwif::TimedFrame> inputs_;     // published since the last stop
   std::vector<plant::PlantEvent> events_;
   std::size_t events_reported_ = 0;  // events_ up to here went out with an earlier stop
   StopRecord stop_;

@@ -1,7 +1,10 @@
 #include "bench/firmware_attachment.hpp"
 
+#include <elf.h>
+#include <link.h>
 #include <unistd.h>
 
+#include <cstring>
 #include <fstream>
 
 #include "common/error.hpp"
@@ -20,6 +23,45 @@ std::uint64_t fileHash(const std::filesystem::path& p) {
   char buf[1 << 16];
   while (in.read(buf, sizeof buf) || in.gcount() > 0) h.bytes(buf, static_cast<std::size_t>(in.gcount()));
   return h.digest();
+}
+
+// Where the executable's GNU build-id note lies in memory (the linker's hash of its contents).
+struct BuildId {
+  const char* bytes = nullptr;
+  std::size_t size = 0;
+};
+
+int findBuildId(dl_phdr_info* info, std::size_t, void* out) {
+  for (int i = 0; i < info->dlpi_phnum; ++i) {
+    const ElfW(Phdr)& ph = info->dlpi_phdr[i];
+    if (ph.p_type != PT_NOTE) continue;
+    const char* notes = reinterpret_cast<const char*>(info->dlpi_addr + ph.p_vaddr);
+    for (std::size_t at = 0; at + sizeof(ElfW(Nhdr)) <= ph.p_memsz;) {
+      ElfW(Nhdr) n;
+      std::memcpy(&n, notes + at, sizeof n);
+      const std::size_t name_at = at + sizeof n, desc_at = name_at + ((n.n_namesz + 3) & ~3u);
+      if (n.n_type == NT_GNU_BUILD_ID && n.n_namesz == 4 && std::memcmp(notes + name_at, "GNU", 4) == 0) {
+        *static_cast<BuildId*>(out) = {notes + desc_at, n.n_descsz};
+        break;
+      }
+      at = desc_at + ((n.n_descsz + 3) & ~3u);
+    }
+  }
+  return 1;  // the first object listed is the executable itself: stop there
+}
+
+// The in-process firmware is the bench's own executable: FNV-1a of its build-id, read from
+// memory (hashing the 60 MB file took 12 % of an in-process run); of the file when it has none.
+std::uint64_t selfHash() {
+  static const std::uint64_t hash = [] {
+    BuildId id;
+    dl_iterate_phdr(findBuildId, &id);
+    if (id.size == 0) return fileHash("/proc/self/exe");
+    Fnv1a h;
+    h.bytes(id.bytes, id.size);
+    return h.digest();
+  }();
+  return hash;
 }
 
 // The program's arguments with "{link}" replaced by `url` (appended when absent).
@@ -53,7 +95,7 @@ void AttachedFirmware::startInProcess() {
   firmware_end_ = hub_.open("firmware");
   in_process_ = std::make_unique<fwlink::LinkedFirmware>(*firmware_end_);
   identity_ = "hilbench reference firmware, in-process over inproc://firmware";
-  hash_ = fileHash("/proc/self/exe");
+  hash_ = selfHash();
 }
 
 std::string AttachedFirmware::openLink(const std::string& link) {

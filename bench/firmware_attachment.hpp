@@ -39,7 +39,7 @@ class AttachedFirmware {
   fwif::Transport& link() { return *link_; }  // only when connected()
   fwlink::LinkedFirmware* inProcess() { return in_process_.get(); }  // nullptr: another process
   const std::string& identity() const { return identity_; }          // what ran, over which link
-  std::uint64_t hash() const { return hash_; }                        // FNV-1a of its executable
+  std::uint64_t hash() const { return hash_; }                        // FNV-1a of its executable (in-process: of the bench's build-id)
   const std::string& failure() const { return failure_; }            // why it never connected
   // What the link needs from lockstep: on a bus the first SYNC is repeated until it is heard.
   void adjust(fwif::LockstepOptions& lockstep) const;

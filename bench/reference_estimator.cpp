@@ -67,15 +67,15 @@ ReferenceEstimator::ReferenceEstimator(const ReferenceSensors& sensors, const fw
 
 Pose2 ReferenceEstimator::pose() const { return {{x_(kX), x_(kY)}, wrapAngle(x_(kPsi))}; }
 
-void ReferenceEstimator::observe(SimTime t, std::span<const fwif::CanFrame> to_firmware) {
-  predict(t);
-  for (const fwif::CanFrame& f : to_firmware) {
+void ReferenceEstimator::observe(SimTime t, std::span<const fwif::TimedFrame> to_firmware) {
+  for (const fwif::TimedFrame& in : to_firmware) {
+    predict(in.at);
     fwif::Group g;
     fwif::GroupValues v;
-    if (catalogue_.decode(f, g, v) != fwif::DecodeStatus::Ok) continue;  // a corrupted frame: the firmware lost it too
+    if (catalogue_.decode(in.frame, g, v) != fwif::DecodeStatus::Ok) continue;  // a corrupted frame: the firmware lost it too
     if (g == fwif::views::Encoders::kGroup) {
       const auto e = fwif::views::Encoders::from(v);
-      onEncoders(t, e.left_counts, e.right_counts);
+      onEncoders(in.at, e.left_counts, e.right_counts);
     } else if (g == fwif::views::ImuAccel::kGroup) {
       accel_forward_ = fwif::views::ImuAccel::from(v).x;
     } else if (g == fwif::views::ImuGyro::kGroup) {
@@ -97,6 +97,7 @@ void ReferenceEstimator::observe(SimTime t, std::span<const fwif::CanFrame> to_f
       if (gnss_valid_) onGnss(fix.latitude, fix.longitude);
     }
   }
+  predict(t);
 }
 
 void ReferenceEstimator::predict(SimTime t) {

@@ -22,6 +22,7 @@
 #include "firmware_iface/bench_groups_views.hpp"
 #include "firmware_iface/can_frame.hpp"
 #include "firmware_iface/catalogue.hpp"
+#include "firmware_iface/lockstep.hpp"
 #include "plant/plant_def.hpp"
 #include "plant/sensors/sensor_suite.hpp"
 
@@ -49,8 +50,9 @@ class ReferenceEstimator {
  public:
   ReferenceEstimator(const ReferenceSensors& sensors, const fwif::Catalogue& catalogue);
 
-  // The frames delivered to the firmware before SYNC(t), in delivery order.
-  void observe(SimTime t, std::span<const fwif::CanFrame> to_firmware);
+  // The frames delivered to the firmware before SYNC(t), in delivery order, each taken at its
+  // publish time; then the filter predicts to t.
+  void observe(SimTime t, std::span<const fwif::TimedFrame> to_firmware);
 
   // True once a GNSS fix and a heading have started the filter.
   bool started() const { return started_; }

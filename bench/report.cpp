@@ -74,6 +74,9 @@ std::string verdictTable(const Scenario& s, const RunResult& r) {
   std::snprintf(b, sizeof b, "%s (seed %llu): %.1f s simulated in %.2f s wall (%.0fx)\n", s.name.c_str(),
                 static_cast<unsigned long long>(s.loop.seed), r.reached.toSeconds(), r.wall_seconds, realTimeFactor(r));
   t << b;
+  std::snprintf(b, sizeof b, "  lockstep %s, %llu stops (%.0f per simulated s)\n", r.delivery.c_str(),
+                static_cast<unsigned long long>(r.stops), r.reached.toSeconds() > 0 ? static_cast<double>(r.stops) / r.reached.toSeconds() : 0.0);
+  t << b;
   if (!s.catalogue.dbc.empty() || !r.dbc_warnings.empty()) {
     t << "  catalogue " << r.dbc << " + " << r.signal_map << ", " << r.dbc_warnings.size() << " tolerated irregularities\n";
     for (const std::string& w : r.dbc_warnings) t << "              " << w << "\n";

@@ -47,6 +47,16 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+// The delivery the run ended in, and why: the scenario forced it or the firmware declared it.
+std::string describeDelivery(const fwif::LockstepBench& l) {
+  const std::string mode = l.latched() ? "latched" : "exact";
+  const std::optional<fwif::Delivery> d = l.declared();
+  const std::string declared = d ? "the firmware declared " + std::string(fwif::deliveryNames()[static_cast<std::size_t>(*d)])
+                                 : "the firmware declared none";
+  if (l.options().delivery != fwif::Delivery::Declared) return mode + " (forced; " + declared + ")";
+  return mode + " (" + declared + ")";
+}
+
 }  // namespace
 
 RunResult runScenario(const Scenario& s, const RunOptions& opt) {
@@ -91,6 +101,8 @@ RunResult runScenario(const Scenario& s, const RunOptions& opt) {
   progress.reset();
   r.reached = std::max(loop.lastReached(), SimTime::zero());  // min(): no step completed
   r.stops = loop.stops();
+  r.delivery = describeDelivery(loop.lockstep());
+  r.time_marks = loop.lockstep().timeMarks();
   const bool interrupted = interrupt.endsRun() && !standby.endsRun();
   r.verdict = loopVerdict(end, interrupted, s, r.reached, firmware.link(), r.reason);
   const bool failed_firmware = end != LoopEnd::Reached && end != LoopEnd::Ended;

@@ -99,6 +99,7 @@ std::string reportJson(const Scenario& s, const RunResult& r) {
   j["wall_time_s"] = r.wall_seconds;
   j["real_time_factor"] = realTimeFactor(r);
   j["lockstep_stops"] = r.stops;
+  j["lockstep"] = {{"delivery", r.delivery}, {"time_marks", r.time_marks}};
   OrderedJson checks = OrderedJson::array(), metrics = OrderedJson::object();
   for (const CheckResult& c : r.checks) {
     checks.push_back(checkJson(c));

@@ -57,6 +57,8 @@ struct Scenario {
     a.section("catalogue", catalogue, "the firmware's messages: its DBC and signal map");
     a.section("lockstep", "the lockstep protocol", [&](auto& l) {
       l.field("step_timeout", loop.lockstep.step_timeout, "", "wall-clock wait for STEP_DONE before the verdict is hang");
+      l.choice("delivery", loop.lockstep.delivery, fwif::deliveryNames(),
+               "declared (as the firmware's LOCKSTEP_MODE says; exact if it says nothing), or exact or latched to force one");
     });
     a.section("plant", loop.plant, "the world and the robot");
     a.section("sensors", loop.sensors, "the robot's sensors");

@@ -11,6 +11,7 @@
 #include "bench/firmware_state.hpp"
 #include "common/sim_time.hpp"
 #include "firmware_iface/can_frame.hpp"
+#include "firmware_iface/lockstep.hpp"
 #include "plant/events.hpp"
 #include "plant/truth.hpp"
 
@@ -21,11 +22,12 @@ struct Observation {
   const plant::Truth& truth;                           // at t
   std::span<const plant::PlantEvent> events;           // since the previous stop
   std::span<const DecodedFrame> from_firmware;         // decoded, in arrival order
-  std::span<const fwif::CanFrame> to_firmware;         // delivered before SYNC(t), faults applied
+  std::span<const fwif::TimedFrame> to_firmware;       // delivered before SYNC(t), faults applied, with publish times
   std::span<const fwif::CanFrame* const> undecodable;  // firmware frames the catalogue could not decode
   std::span<const fwif::CanFrame> received;            // every firmware frame before STEP_DONE(t), as received
   const FirmwareState& firmware;                       // the loop's decoded state after this stop
   SimTime wakeup = SimTime::max();                     // when the firmware asked to run next (max: not asked)
+  bool latched = false;                                // to_firmware went latched (publish times ≤ t), not each at its time
 };
 
 class StopTap {

@@ -1,7 +1,8 @@
 #pragma once
 // The run loop's named boundaries, where interceptors see and change what crosses them: the
 // plant step (a clock tick, for schedules), sensor samples before they become frames, frames
-// to the firmware before SYNC, frames from the firmware after STEP_DONE, and the actuator
+// to the firmware as each plant step publishes them (before their SYNC, in either delivery),
+// frames from the firmware after STEP_DONE, and the actuator
 // commands as the plant obeys them. Fault models are the first interceptors; anything that
 // must act at one of these places (a recorder, a byte-level corrupter) registers the same way.
 // The loop calls the interceptors of a boundary in registration order; with none registered
@@ -37,7 +38,8 @@ class SampleInterceptor {
 class FrameInterceptor {
  public:
   virtual ~FrameInterceptor() = default;
-  // The frames crossing the link at the stop at t, changed in place.
+  // The frames crossing the link at t, changed in place: to the firmware, those one plant step
+  // published at t (called every step, also with none); from it, those of the stop at t.
   virtual void frames(SimTime t, std::vector<fwif::CanFrame>& frames) = 0;
 };
 

@@ -2,7 +2,8 @@
 // Faults at a frame boundary of the link — frames to the firmware (before SYNC) or from it
 // (after STEP_DONE): drop, duplicate, delay, reorder, corrupt, bus off; on the way to the
 // firmware also a firmware reset, which adds BENCH_CONTROL Reset once per window. Frames held
-// back come out, in order, at the first stop due, ahead of that stop's own frames.
+// back come out, in order, when due (to the firmware: at the first plant step due, published
+// then; from it: at the first stop due), ahead of that step's or stop's own frames.
 
 #include <deque>
 #include <vector>

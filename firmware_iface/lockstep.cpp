@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "common/error.hpp"
+#include "firmware_iface/bench_groups_views.hpp"
 #include "firmware_iface/posix_io.hpp"
 
 namespace hil::fwif {
@@ -18,6 +19,48 @@ LockstepBench::LockstepBench(Transport& link, const Catalogue& catalogue, Lockst
   // The time wraps at the narrower of the two fields (robot.dbc: 40 bits, 12.7 days).
   const int bits = std::min(sync->length, done->length);
   time_mask_ = bits >= 64 ? ~0ULL : (std::uint64_t{1} << bits) - 1;
+  // A mark wider than the time would not wrap with it: latched delivery needs both the same width.
+  const Signal* mark = catalogue.signalOf(Group::TimeMark, 0);
+  marks_bound_ = mark != nullptr && mark->length >= bits && catalogue.signalOf(Group::LockstepMode, 0) != nullptr;
+  if (options_.delivery == Delivery::Latched && !marks_bound_)
+    throw ConfigError("lockstep.delivery",
+                      "latched needs time_mark.time_us (as wide as sync.time_us) and lockstep_mode.delivery bound");
+}
+
+std::span<const std::string_view> deliveryNames() {
+  static constexpr std::string_view kNames[] = {"declared", "exact", "latched"};
+  return kNames;
+}
+
+bool LockstepBench::latched() const {
+  switch (options_.delivery) {
+    case Delivery::Exact: return false;
+    case Delivery::Latched: return true;
+    case Delivery::Declared: return marks_bound_ && declared_ == Delivery::Latched;
+  }
+  return false;
+}
+
+void LockstepBench::forgetDeclarationOnReset(std::span<const TimedFrame> inputs) {
+  // A firmware told to reset restarts as a new one: exact until it declares again.
+  const Message* control = catalogue_.messageOf(Group::BenchControl);
+  if (control == nullptr || !declared_) return;
+  for (const TimedFrame& in : inputs) {
+    if (in.frame.id != control->id || in.frame.extended != control->extended) continue;
+    Group g{};
+    GroupValues v{};
+    if (catalogue_.decode(in.frame, g, v) == DecodeStatus::Ok && g == Group::BenchControl &&
+        views::BenchControl::from(v).command == views::BenchControl::Command::Reset)
+      declared_.reset();
+  }
+}
+
+void LockstepBench::noteDeclaration(const CanFrame& f) {
+  Group g{};
+  GroupValues v{};
+  if (!marks_bound_ || catalogue_.decode(f, g, v) != DecodeStatus::Ok || g != Group::LockstepMode) return;
+  const auto d = views::LockstepMode::from(v).delivery;
+  declared_ = d == views::LockstepMode::Delivery::Latched ? Delivery::Latched : Delivery::Exact;
 }
 
 static StepOutcome::Status statusOf(IoStatus s) {
@@ -29,14 +72,29 @@ static StepOutcome::Status statusOf(IoStatus s) {
 }
 
 StepOutcome LockstepBench::step(SimTime t, std::span<const CanFrame> inputs) {
-  if (const StepOutcome::Status s = begin(t, inputs); s != StepOutcome::Status::Done) return {s, {}, SimTime::max()};
+  untimed_.clear();
+  for (const CanFrame& f : inputs) untimed_.push_back({t, f});
+  if (const StepOutcome::Status s = begin(t, untimed_); s != StepOutcome::Status::Done) return {s, {}, SimTime::max()};
   return finish();
 }
 
-StepOutcome::Status LockstepBench::begin(SimTime t, std::span<const CanFrame> inputs) {
+StepOutcome::Status LockstepBench::begin(SimTime t, std::span<const TimedFrame> inputs) {
   if (t < pending_)  // reached_ is always an earlier pending_
     throw std::invalid_argument("LockstepBench: stop at " + t.str() + " is before the last one");
-  batch_.assign(inputs.begin(), inputs.end());
+  batch_.clear();
+  const bool mark = latched();
+  SimTime group = SimTime::min();
+  for (const TimedFrame& in : inputs) {
+    if (in.at > t) throw std::invalid_argument("LockstepBench: an input published at " + in.at.str() + " sent at " + t.str());
+    if (mark && in.at != group) {
+      group = in.at;
+      CanFrame m;
+      catalogue_.encode(Group::TimeMark, {static_cast<double>(static_cast<std::uint64_t>(in.at.count()) & time_mask_)}, m);
+      batch_.push_back(m);
+      ++marks_;
+    }
+    batch_.push_back(in.frame);
+  }
   CanFrame sync;
   catalogue_.encode(Group::Sync, {static_cast<double>(static_cast<std::uint64_t>(t.count()) & time_mask_)}, sync);
   batch_.push_back(sync);
@@ -44,6 +102,7 @@ StepOutcome::Status LockstepBench::begin(SimTime t, std::span<const CanFrame> in
   ++exchanges_;
   const IoStatus s = link_.sendAll(batch_);
   begun_ = s == IoStatus::Ok;
+  if (begun_) forgetDeclarationOnReset(inputs);
   return begun_ ? StepOutcome::Status::Done : statusOf(s);
 }
 
@@ -88,6 +147,7 @@ StepOutcome LockstepBench::finish() {
       reached_ = t;
       return out;
     }
+    noteDeclaration(r.frame);
     out.from_firmware.push_back(r.frame);
   }
 }

@@ -76,6 +76,23 @@ IoStatus SlcanTransport::send(const CanFrame& frame) {
   return s;
 }
 
+IoStatus SlcanTransport::sendAll(std::span<const CanFrame> frames) {
+  // One write for the batch (a lockstep step's inputs and SYNC): one wake-up of the reader.
+  if (fd_ < 0) return IoStatus::Closed;
+  std::string bytes;
+  for (const CanFrame& f : frames) {
+    if (!sendable(f)) {  // nothing of a bad batch goes out
+      ++stats_.send_failures;
+      return IoStatus::Error;
+    }
+    bytes += encodeSlcan(f);
+  }
+  const IoStatus s = writeAll(bytes);
+  if (s == IoStatus::Ok) stats_.sent += frames.size();
+  else ++stats_.send_failures;
+  return s;
+}
+
 void SlcanTransport::answer(const std::string& c) {
   const char k = c[0];
   std::string reply = "\r";

@@ -27,6 +27,7 @@ class SlcanTransport final : public Transport {
   SlcanTransport& operator=(const SlcanTransport&) = delete;
 
   IoStatus send(const CanFrame& frame) override;
+  IoStatus sendAll(std::span<const CanFrame> frames) override;
   Received receive(std::chrono::microseconds timeout) override;
   const std::string& url() const override { return url_; }
   const TransportStats& stats() const override { return stats_; }

@@ -127,7 +127,8 @@ bool UnixTransport::armReceiveTimeout(std::chrono::microseconds left) {
 }
 
 Received UnixTransport::receive(std::chrono::microseconds timeout) {
-  if (fd_ < 0) return {IoStatus::Closed, {}, 0};
+  if (rx_next_ < rx_.size()) return {IoStatus::Ok, rx_[rx_next_++], rx_time_ns_};
+  if (rx_closed_ || fd_ < 0) return {IoStatus::Closed, {}, 0};
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   const auto spin_until = std::chrono::steady_clock::now() + std::min(spin_, timeout);
   for (bool first = true;; first = false) {
@@ -140,9 +141,7 @@ Received UnixTransport::receive(std::chrono::microseconds timeout) {
       stats_.last_errno = errno;
       return {IoStatus::Error, {}, 0};
     }
-    std::array<std::uint8_t, kFdMtu + 1> buf{};
-    const ssize_t n = ::recv(fd_, buf.data(), buf.size(), MSG_TRUNC | (poll_only ? MSG_DONTWAIT : 0));
-    if (n == 0) return {IoStatus::Closed, {}, 0};
+    const int n = receiveBatch(poll_only);
     if (n < 0) {
       if (errno == EAGAIN || errno == EWOULDBLOCK) {
         if (spinning) continue;
@@ -153,15 +152,45 @@ Received UnixTransport::receive(std::chrono::microseconds timeout) {
       stats_.last_errno = errno;
       return {errno == ECONNRESET ? IoStatus::Closed : IoStatus::Error, {}, 0};
     }
-    const auto size = static_cast<std::size_t>(n);
+    if (rx_next_ < rx_.size()) return {IoStatus::Ok, rx_[rx_next_++], rx_time_ns_};
+    if (rx_closed_) return {IoStatus::Closed, {}, 0};
+    // Only garbage came: counted, and the wait goes on.
+  }
+}
+
+int UnixTransport::receiveBatch(bool poll_only) {
+  // One recvmmsg takes every datagram waiting (up to kRxBatch): after the first, which may
+  // block under SO_RCVTIMEO, MSG_WAITFORONE takes only what is already there.
+  std::array<iovec, kRxBatch> iov;
+  std::array<mmsghdr, kRxBatch> msgs;
+  for (std::size_t i = 0; i < kRxBatch; ++i) {
+    iov[i] = {rx_bufs_[i].data(), rx_bufs_[i].size()};
+    msgs[i] = {};
+    msgs[i].msg_hdr.msg_iov = &iov[i];
+    msgs[i].msg_hdr.msg_iovlen = 1;
+  }
+  const int flags = MSG_TRUNC | MSG_WAITFORONE | (poll_only ? MSG_DONTWAIT : 0);
+  const int n = ::recvmmsg(fd_, msgs.data(), static_cast<unsigned>(kRxBatch), flags, nullptr);
+  if (n <= 0) return n;
+  rx_.clear();
+  rx_next_ = 0;
+  rx_time_ns_ = posix::realtimeNs();
+  for (int i = 0; i < n; ++i) {
+    const std::size_t size = msgs[static_cast<std::size_t>(i)].msg_len;
+    if (size == 0) {  // the peer shut the connection: what came before it is still delivered
+      rx_closed_ = true;
+      break;
+    }
+    const auto& buf = rx_bufs_[static_cast<std::size_t>(i)];
     const auto k = size <= buf.size() ? fromKernel({buf.data(), size}) : std::nullopt;
     if (!k || k->error) {
       ++stats_.protocol_errors;  // not a frame: counted and skipped
       continue;
     }
     ++stats_.received;
-    return {IoStatus::Ok, k->frame, posix::realtimeNs()};
+    rx_.push_back(k->frame);
   }
+  return n;
 }
 
 // A socket file left by a bench that died is removed; anything else at the path (a file, a

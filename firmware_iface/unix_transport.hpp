@@ -3,11 +3,15 @@
 // can_frame/canfd_frame layout: SocketCAN semantics on hosts whose kernel has no CAN. The bench
 // listens (UnixListener), the firmware connects (openTransport / UnixTransport::connect).
 
+#include <array>
 #include <chrono>
+#include <cstdint>
 #include <memory>
+#include <vector>
 #include <string>
 #include <utility>
 
+#include "firmware_iface/kernel_frame.hpp"
 #include "firmware_iface/transport.hpp"
 
 namespace hil::fwif {
@@ -39,7 +43,9 @@ class UnixTransport final : public Transport {
   void setSpin(std::chrono::microseconds spin) { spin_ = spin; }
 
  private:
+  static constexpr std::size_t kRxBatch = 32;
   bool armReceiveTimeout(std::chrono::microseconds left);
+  int receiveBatch(bool poll_only);  // recvmmsg into rx_: datagrams read, or −1 with errno
   IoStatus failed(int err);  // counts a failed send and maps errno to a status
 
   int fd_;
@@ -47,6 +53,12 @@ class UnixTransport final : public Transport {
   TransportStats stats_;
   std::int64_t rcv_timeout_ms_ = -1;  // SO_RCVTIMEO as last set
   std::chrono::microseconds spin_{0};
+  // Frames read in one recvmmsg and not yet handed out (in order), and when they were read.
+  std::array<std::array<std::uint8_t, kFdMtu + 1>, kRxBatch> rx_bufs_{};  // + 1: an oversized datagram shows
+  std::vector<CanFrame> rx_;
+  std::size_t rx_next_ = 0;
+  std::int64_t rx_time_ns_ = 0;
+  bool rx_closed_ = false;  // the peer's shutdown came in a batch, after the frames before it
 };
 
 class UnixListener {

@@ -7,6 +7,7 @@
 #include <box2d/b2_body.h>
 #include <box2d/b2_contact.h>
 #include <box2d/b2_fixture.h>
+#include <box2d/b2_timer.h>
 #include <box2d/b2_world.h>
 
 #include "common/random.hpp"
@@ -281,3 +282,13 @@ void Plant::updateTruth(SimTime t_end, SimTime dt, const Eigen::Vector2d& v_befo
 }
 
 }  // namespace hil::plant
+
+// Box2D 2.4 times each step, island and continuous-collision pass for its b2Profile with
+// gettimeofday: 28 calls per 1 ms plant step here, a quarter of an in-process run on this VM's
+// kvm-clock (perf, BENCHMARKS.md). The plant never reads b2Profile, and the time of a
+// simulation must not come from the wall clock anyway, so the timer does nothing: these
+// definitions take the place of the shared library's own (ELF symbol interposition: the
+// library calls them through its PLT). b2World::GetProfile() reads zeros.
+b2Timer::b2Timer() = default;
+void b2Timer::Reset() {}
+float b2Timer::GetMilliseconds() const { return 0.0f; }

@@ -9,6 +9,7 @@
 // Exit status: 0 pass, 1 a check failed (the firmware hanging or crashing included), 2 bad input
 // or usage, 3 an internal or infrastructure error.
 
+#include <algorithm>
 #include <unistd.h>
 
 #include <cctype>
@@ -50,7 +51,7 @@ std::string safeName(std::string name) {
 }
 
 struct RunArgs {
-  std::string scenario, out, firmware, link, duration;
+  std::string scenario, out, firmware, link, duration, delivery;
   std::uint64_t seed = 0;
   bool seed_given = false, quiet = false, json = false, exit_with_parent = false;
 };
@@ -153,6 +154,12 @@ Scenario load(const RunArgs& a) {
   if (!a.link.empty()) s.firmware.link = a.link;
   if (!a.duration.empty() && !hil::config::parseDuration(a.duration, s.duration))
     throw hil::ConfigError("--duration", "expected a duration with its unit, e.g. '60 s'");
+  if (!a.delivery.empty()) {
+    const auto names = hil::fwif::deliveryNames();
+    const auto it = std::find(names.begin(), names.end(), a.delivery);
+    if (it == names.end()) throw hil::ConfigError("--delivery", "expected declared, exact or latched, not '" + a.delivery + "'");
+    s.loop.lockstep.delivery = static_cast<hil::fwif::Delivery>(it - names.begin());
+  }
   s.validate();
   return s;
 }
@@ -196,6 +203,7 @@ int main(int argc, char** argv) {
   r->add_option("--firmware", a.firmware, "reference, or exec:'PROGRAM ARGS' ({link} becomes the link URL)");
   r->add_option("--link", a.link, "for exec firmware: unix (default) or socketcan://IFACE");
   r->add_option("--duration", a.duration, "override the simulated duration, e.g. '60 s'");
+  r->add_option("--delivery", a.delivery, "override lockstep.delivery: declared, exact or latched (docs/lockstep.md)");
   r->add_flag("-q,--quiet", a.quiet, "no progress and no table; the exit status says it");
   r->add_flag("--json", a.json, "print report.json to stdout");
   r->add_flag("--exit-with-parent", a.exit_with_parent, "end when the parent process does (campaign workers)")->group("");

@@ -1,5 +1,6 @@
-// Sensor-to-command latency: from each stop that delivered sensor frames to the firmware's next
-// wheel command; p50, p99 and max against the budget.
+// Sensor-to-command latency: from each publish time of frames to the firmware (not the stop that
+// delivered them: in latched delivery those come later) to its next wheel command; p50, p99 and
+// max against the budget.
 #include <algorithm>
 #include <cstdio>
 #include <deque>
@@ -22,7 +23,8 @@ class LatencyCheck final : public Check {
   void observe(const Observation& o) override {
     bool commanded = false;
     for (const DecodedFrame& d : o.from_firmware) commanded = commanded || d.group == fwif::Group::WheelCmd;
-    if (!o.to_firmware.empty()) waiting_.push_back(o.t);
+    for (const fwif::TimedFrame& f : o.to_firmware)
+      if (waiting_.empty() || waiting_.back() != f.at) waiting_.push_back(f.at);
     if (!commanded) return;
     for (const SimTime since : waiting_) {
       const SimTime l = o.t - since;

@@ -1,5 +1,7 @@
 // Protocol: the firmware's frames must all be frames of its catalogue (known id, right length).
-// A firmware that also sends well-formed commands is not excused its malformed ones.
+// A firmware that also sends well-formed commands is not excused its malformed ones. The summary
+// also says how the inputs were delivered (exact or latched, stop by stop), since the timing
+// the other checks judge depends on it.
 #include <cstdio>
 
 #include "bench/checks/protocol_check.hpp"
@@ -17,6 +19,7 @@ class ProtocolCheck final : public Check {
   }
 
   void observe(const Observation& o) override {
+    ++(o.latched ? latched_ : exact_);
     for (const fwif::CanFrame* f : o.undecodable) {
       ++bad_;
       if (bad_ > def_.max_bad_frames) fail(r_, o.t, "a frame the catalogue cannot decode (unknown id or wrong length)", f);
@@ -24,8 +27,10 @@ class ProtocolCheck final : public Check {
   }
 
   CheckResult finish(SimTime, bool) override {
-    r_.summary = std::to_string(bad_) + " undecodable firmware frames";
+    r_.summary = std::to_string(bad_) + " undecodable firmware frames; " + delivery();
     r_.metrics["bad_frames"] = bad_;
+    r_.metrics["latched_stops"] = static_cast<double>(latched_);
+    r_.metrics["exact_stops"] = static_cast<double>(exact_);
     return r_;
   }
 
@@ -33,6 +38,14 @@ class ProtocolCheck final : public Check {
   ProtocolCheckDef def_;
   CheckResult r_;
   int bad_ = 0;
+  std::uint64_t latched_ = 0, exact_ = 0;  // stops by the delivery of their inputs
+
+  std::string delivery() const {
+    if (latched_ == 0) return "inputs delivered exact (each at its publish time) at all " + std::to_string(exact_) + " stops";
+    if (exact_ == 0) return "inputs latched to the firmware's wake-ups at all " + std::to_string(latched_) + " stops";
+    return "inputs latched at " + std::to_string(latched_) + " stops, exact at " + std::to_string(exact_) +
+           " (before the firmware declared latched)";
+  }
 };
 
 }  // namespace

@@ -13,7 +13,8 @@ std::int64_t wallNs() {
 
 void FrameLogTap::observe(const Observation& o) {
   const std::int64_t wall = wallNs();
-  for (const fwif::CanFrame& f : o.to_firmware) log_.write(o.t, wall, fwif::Direction::ToFirmware, f);
+  // Inputs at their publish times: a latched run logs them as an exact one does.
+  for (const fwif::TimedFrame& f : o.to_firmware) log_.write(f.at, wall, fwif::Direction::ToFirmware, f.frame);
   for (const fwif::CanFrame& f : o.received) log_.write(o.t, wall, fwif::Direction::FromFirmware, f);
 }
 

@@ -9,6 +9,20 @@ bool parseSync(const Frame& f, std::uint64_t& time_us) {
   return true;
 }
 
+bool parseTimeMark(const Frame& f, std::uint64_t& time_us) {
+  msg::TimeMark mark;
+  if (!msg::parse(f, mark)) return false;
+  time_us = mark.time_us;
+  return true;
+}
+
+std::uint64_t unwrap40(std::uint64_t t40, std::uint64_t ref_us) {
+  constexpr std::uint64_t kWrap = 1ULL << 40;
+  std::uint64_t t = (ref_us & ~(kWrap - 1)) | (t40 & (kWrap - 1));
+  if (t < ref_us) t += kWrap;
+  return t;
+}
+
 Frame makeStepDone(std::uint64_t time_us, std::uint64_t next_wakeup_delay_us) {
   // A wake-up further away than the field holds asks for the latest it can; the firmware asks
   // again at that stop. Only kNoWakeup itself means "not until new input". The time wraps at

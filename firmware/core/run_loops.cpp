@@ -9,26 +9,38 @@ int LockstepLoop::poll(Firmware& firmware) {
   Frame f;
   while (hal_.receive(f)) {
     std::uint64_t t40 = 0;
-    if (!parseSync(f, t40)) {
-      if (held_n_ < kHold) {
-        held_[held_n_++] = f;
-      } else {
-        ++overflows_;
-        firmware.handle(f, now_us_);
-      }
-      continue;
+    if (parseSync(f, t40)) {
+      if (!answer(firmware, t40)) return answered;
+      ++answered;
+    } else if (parseTimeMark(f, t40)) {
+      mark_us_ = unwrap40(t40, now_us_);
+      marked_ = true;
+    } else if (marked_) {
+      firmware.handle(f, mark_us_);
+    } else {
+      hold(firmware, f);
     }
-    constexpr std::uint64_t kWrap = 1ULL << 40;
-    std::uint64_t t = (now_us_ & ~(kWrap - 1)) | t40;
-    if (t < now_us_) t += kWrap;
-    now_us_ = t;
-    for (int i = 0; i < held_n_; ++i) firmware.handle(held_[i], now_us_);
-    held_n_ = 0;
-    const std::uint32_t next = firmware.service(now_us_);
-    if (!hal_.transmit(makeStepDone(t40, next))) return answered;
-    ++answered;
   }
   return answered;
+}
+
+void LockstepLoop::hold(Firmware& firmware, const Frame& f) {
+  if (held_n_ < kHold) {
+    held_[held_n_++] = f;
+    return;
+  }
+  ++overflows_;
+  firmware.handle(f, now_us_);
+}
+
+bool LockstepLoop::answer(Firmware& firmware, std::uint64_t t40) {
+  now_us_ = unwrap40(t40, now_us_);
+  marked_ = false;
+  for (int i = 0; i < held_n_; ++i) firmware.handle(held_[i], now_us_);
+  held_n_ = 0;
+  const std::uint32_t next = firmware.service(now_us_);
+  if (!declared_) declared_ = hal_.transmit(msg::pack(msg::LockstepMode{.delivery = delivery_}));
+  return hal_.transmit(makeStepDone(t40, next));
 }
 
 std::uint32_t FreeRunLoop::poll(Firmware& firmware) {

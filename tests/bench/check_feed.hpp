@@ -25,7 +25,7 @@ struct Feed {
   std::vector<fwif::CanFrame> frames;  // stable storage for the frames decoded below
   std::vector<DecodedFrame> decoded;
   std::vector<plant::PlantEvent> events;
-  std::vector<fwif::CanFrame> sensor_frames;  // what the firmware was sent at the stop
+  std::vector<fwif::TimedFrame> sensor_frames;  // what the firmware was sent at the stop
   FirmwareState state;
   SimTime wakeup = SimTime::max();  // what the firmware asked for at the stop
 
@@ -41,7 +41,7 @@ struct Feed {
     decoded.push_back({g, v, &frames.back()});
   }
   void at(Check& c, SimTime t, std::size_t sent = 0) {
-    sensor_frames.assign(sent, fwif::CanFrame{});
+    sensor_frames.assign(sent, fwif::TimedFrame{t, {}});
     for (const DecodedFrame& d : decoded) keepReport(d, t, state);  // as the closed loop does
     c.observe({t, truth, events, decoded, sensor_frames, {}, {}, state, wakeup});
     decoded.clear();

@@ -42,7 +42,7 @@ struct Recorder final : StopTap {
   std::size_t encoder_frames = 0, wheel_commands = 0;
   void observe(const Observation& o) override {
     stops.push_back(o.t);
-    for (const fwif::CanFrame& f : o.to_firmware) encoder_frames += f.id == 0x100;
+    for (const fwif::TimedFrame& f : o.to_firmware) encoder_frames += f.frame.id == 0x100;
     for (const DecodedFrame& d : o.from_firmware) wheel_commands += d.group == fwif::Group::WheelCmd;
   }
 };

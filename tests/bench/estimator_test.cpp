@@ -76,14 +76,17 @@ CheckResult drive(const PoseStream& stream, Motion motion = onCircle, SimTime du
   FirmwareState state;
   state.state = fwif::views::FwState{};
   state.state->state = FirmwareState::State::Scan;
-  std::vector<fwif::CanFrame> to_firmware, from_firmware;
+  std::vector<fwif::TimedFrame> to_firmware;
+  std::vector<fwif::CanFrame> published, from_firmware;
   std::vector<DecodedFrame> decoded;
   Eigen::Vector2d gnss{0.0, 0.0};
   for (SimTime t = SimTime::ms(1); t <= duration; t += SimTime::ms(1)) {
     const plant::Truth truth = motion(t, plant);
     for (const sensors::SensorSample& s : suite.update(truth)) {
       if (const auto* fix = std::get_if<sensors::GnssFix>(&s)) gnss = plane.toEnu(fix->position).head<2>();
-      appendFrames(s, cat, to_firmware);
+      published.clear();
+      appendFrames(s, cat, published);
+      for (const fwif::CanFrame& f : published) to_firmware.push_back({t, f});  // latched: each at its time
     }
     if (t.count() % kStop.count() != 0) continue;
     from_firmware.clear();

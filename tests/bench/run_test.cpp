@@ -30,6 +30,14 @@ const CheckResult& check(const RunResult& r, const std::string& name) {
   throw std::runtime_error("no check " + name);
 }
 
+// A frames.log up to and with the firmware's last frame (candump lines, channel f2b).
+std::string untilTheFirmwaresLastFrame(const std::string& log) {
+  const std::size_t last = log.rfind(" f2b ");
+  return last == std::string::npos ? log : log.substr(0, log.find('\n', last) + 1);
+}
+
+double stopsPerSecond(const RunResult& r) { return static_cast<double>(r.stops) / r.reached.toSeconds(); }
+
 TEST(Run, Paper16BallsPassesAllItsChecksWithTheReferenceFirmware) {
   const Scenario s = shipped("paper_16_balls.yaml");
   const auto out = outDir("paper16");
@@ -42,6 +50,28 @@ TEST(Run, Paper16BallsPassesAllItsChecksWithTheReferenceFirmware) {
   const std::string junit = slurp(out / "junit.xml");
   EXPECT_NE(junit.find("failures=\"0\""), std::string::npos);
   EXPECT_NE(junit.find("name=\"serve\""), std::string::npos);
+}
+
+TEST(Run, Paper16BallsLatchedGivesTheFrameLogOfExactByteForByteAtHalfTheStops) {
+  // The reference firmware handles each input at its own time and acts only at its 5 ms cycle,
+  // so handing its inputs over latched, at its wake-ups, must change nothing it sends.
+  Scenario s = shipped("paper_16_balls.yaml");
+  const auto a = outDir("p16_exact"), b = outDir("p16_latched");
+  s.loop.lockstep.delivery = fwif::Delivery::Exact;
+  const RunResult exact = runScenario(s, {a, false});
+  s.loop.lockstep.delivery = fwif::Delivery::Declared;  // the firmware declares latched
+  const RunResult latched = runScenario(s, {b, false});
+  const std::string la = slurp(a / "frames.log"), lb = slurp(b / "frames.log");
+  EXPECT_GT(la.size(), 1000000u);
+  EXPECT_TRUE(la == lb) << "frames.log differs between exact and latched delivery";
+  EXPECT_EQ(latched.verdict, exact.verdict) << latched.reason;
+  ASSERT_EQ(latched.checks.size(), exact.checks.size());
+  for (std::size_t i = 0; i < exact.checks.size(); ++i)
+    EXPECT_EQ(latched.checks[i].passed, exact.checks[i].passed) << exact.checks[i].name;
+  EXPECT_EQ(latched.reached, exact.reached);
+  EXPECT_NE(latched.delivery.find("latched"), std::string::npos) << latched.delivery;
+  EXPECT_GT(stopsPerSecond(exact), 400.0);
+  EXPECT_LE(stopsPerSecond(latched), 201.0);
 }
 
 TEST(Run, TheSameSeedGivesAByteIdenticalFrameLog) {
@@ -68,6 +98,7 @@ TEST(Run, TheHostFirmwareProcessGivesTheSameFramesAsTheInProcessOne) {
   const RunResult hosted = runScenario(s, {b, false});
   EXPECT_EQ(hosted.verdict, in_process.verdict) << hosted.reason;
   EXPECT_NE(hosted.firmware.find("hil_fw_host"), std::string::npos);
+  EXPECT_EQ(hosted.delivery, "latched (the firmware declared latched)");
   EXPECT_TRUE(slurp(a / "frames.log") == slurp(b / "frames.log")) << "host and in-process frames differ";
 }
 
@@ -77,6 +108,32 @@ Scenario scripted(const std::string& args) {
   s.loop.lockstep.step_timeout = std::chrono::milliseconds(300);
   s.firmware = parseFirmwareSpec(std::string("exec:") + HIL_SCRIPTED_FIRMWARE + " {link} " + args);
   return s;
+}
+
+TEST(Run, AFirmwareDeclaringLatchedButReactingToEachInputShowsItsLatencyFromThePublishTime) {
+  // It declares latched yet answers inputs at once: latched, the inputs wait up to 20 ms for its
+  // wake-up, and the latency check must see that from each frame's publish time, not the stop's.
+  Scenario s = scripted("--latched --react --wake-us 20000");
+  const RunResult latched = runScenario(s, {});
+  EXPECT_FALSE(check(latched, "latency").passed) << check(latched, "latency").summary;
+  EXPECT_GE(check(latched, "latency").metrics.at("max_ms"), 19.0);
+  EXPECT_NE(check(latched, "protocol").summary.find("inputs latched"), std::string::npos) << check(latched, "protocol").summary;
+  EXPECT_NE(latched.delivery.find("latched (the firmware declared latched)"), std::string::npos) << latched.delivery;
+  EXPECT_LT(stopsPerSecond(latched), 60.0);  // its 20 ms wake-ups, not the sensors' publish times
+  s.loop.lockstep.delivery = fwif::Delivery::Exact;  // what it really needs
+  const RunResult exact = runScenario(s, {});
+  EXPECT_TRUE(check(exact, "latency").passed) << check(exact, "latency").summary;
+  EXPECT_EQ(check(exact, "latency").metrics.at("max_ms"), 0.0);
+  EXPECT_NE(check(exact, "protocol").summary.find("exact (each at its publish time) at all"), std::string::npos);
+  EXPECT_NE(exact.delivery.find("exact (forced; the firmware declared latched)"), std::string::npos) << exact.delivery;
+}
+
+TEST(Run, ALatchedFirmwareThatNeverAsksToWakeStillGetsItsInputsWhenDue) {
+  const RunResult r = runScenario(scripted("--latched --react --wake-us 0"), {});
+  EXPECT_TRUE(check(r, "latency").passed) << check(r, "latency").summary;
+  EXPECT_EQ(check(r, "latency").metrics.at("max_ms"), 0.0);  // a stop at every publish time
+  EXPECT_GT(stopsPerSecond(r), 300.0);
+  EXPECT_GT(check(r, "protocol").metrics.at("latched_stops"), 1000.0);
 }
 
 TEST(Run, AFirmwareThatStopsAnsweringEndsAsAHangWithTheLastTimeReached) {
@@ -110,13 +167,18 @@ TEST(Run, GarbageFromTheFirmwareIsCountedNotFatalAndTheChecksJudgeTheRest) {
   EXPECT_GE(r.reached, SimTime::seconds(4.99));
 }
 
-TEST(Run, FaultsAreAppliedListedAndSeenByTheChecks) {
-  Scenario s = shipped("smoke.yaml");
-  s.duration = SimTime::s(20);
+faults::FaultDef firmwareResetAt(SimTime at) {
   faults::FaultDef reset;
   reset.target = faults::Target::Firmware;
   reset.mode = faults::Mode::Reset;
-  reset.schedule.at = SimTime::s(12);
+  reset.schedule.at = at;
+  return reset;
+}
+
+TEST(Run, FaultsAreAppliedListedAndSeenByTheChecks) {
+  Scenario s = shipped("smoke.yaml");
+  s.duration = SimTime::s(20);
+  const faults::FaultDef reset = firmwareResetAt(SimTime::s(12));
   faults::FaultDef gnss;
   gnss.target = faults::Target::Gnss;
   gnss.mode = faults::Mode::Dropout;
@@ -133,6 +195,27 @@ TEST(Run, FaultsAreAppliedListedAndSeenByTheChecks) {
   bool restarted = false;
   for (const Evidence& e : check(r, "cycles").evidence) restarted = restarted || e.what.find("-> 0") != std::string::npos;
   EXPECT_TRUE(restarted);
+}
+
+TEST(Run, AFirmwareResetGoesAtOnceAndTheRestartedFirmwareGivesTheFramesOfExactDelivery) {
+  // A reset reboots the firmware where it is sent: the bench stops for it even when latched,
+  // and the restarted firmware is exact until it declares again, so nothing it sends moves.
+  Scenario s = shipped("smoke.yaml");
+  s.duration = SimTime::s(20);
+  s.loop.faults = {firmwareResetAt(SimTime::seconds(12.0013))};  // between two of the firmware's cycles
+  const auto a = outDir("reset_exact"), b = outDir("reset_latched");
+  s.loop.lockstep.delivery = fwif::Delivery::Exact;
+  const RunResult exact = runScenario(s, {a, false});
+  s.loop.lockstep.delivery = fwif::Delivery::Declared;
+  const RunResult latched = runScenario(s, {b, false});
+  // The run ends by its duration: latched, the inputs published after the firmware's last wake-up
+  // were never delivered (exact delivered them, and the firmware never acted on them).
+  const std::string la = untilTheFirmwaresLastFrame(slurp(a / "frames.log")), lb = slurp(b / "frames.log");
+  EXPECT_GT(la.size(), 500000u);
+  EXPECT_TRUE(la == untilTheFirmwaresLastFrame(lb)) << "a reset moved the firmware's frames";
+  EXPECT_EQ(latched.verdict, exact.verdict);
+  EXPECT_EQ(latched.delivery, "latched (the firmware declared latched)");
+  EXPECT_LE(stopsPerSecond(latched), 201.0);
 }
 
 TEST(Run, AProgramThatCannotStartIsBadInput) {

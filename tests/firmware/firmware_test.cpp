@@ -1,6 +1,7 @@
 #include "firmware/core/firmware.hpp"
 
 #include <cmath>
+#include <cstring>
 #include <deque>
 #include <map>
 #include <vector>
@@ -35,6 +36,7 @@ struct QueueHal final : Hal {
 };
 
 Frame sync(std::uint64_t t) { return msg::pack(msg::Sync{.time_us = t}); }
+Frame mark(std::uint64_t t) { return msg::pack(msg::TimeMark{.time_us = t}); }
 
 TEST(Firmware, SendsEachReportAtItsCatalogueCycleTime) {
   QueueHal hal;
@@ -228,6 +230,80 @@ TEST(LockstepLoop, UnwrapsThe40BitSyncTime) {
   hal.rx.push_back(sync(0));  // the next stop, after the wrap
   loop.poll(fw);
   EXPECT_EQ(loop.now(), wrap);
+}
+
+TEST(LockstepLoop, DeclaresItsDeliveryOnceBeforeItsFirstStepDone) {
+  for (const auto delivery : {LockstepLoop::Delivery::Latched, LockstepLoop::Delivery::Exact}) {
+    QueueHal hal;
+    Firmware fw(RobotConfig{}, hal);
+    LockstepLoop loop(hal, delivery);
+    hal.rx.push_back(sync(0));
+    ASSERT_EQ(loop.poll(fw), 1);
+    ASSERT_GE(hal.tx.size(), 2u);
+    msg::LockstepMode declared;
+    ASSERT_TRUE(msg::parse(hal.tx[hal.tx.size() - 2], declared));
+    EXPECT_EQ(declared.delivery, delivery);
+    msg::StepDone done;
+    EXPECT_TRUE(msg::parse(hal.tx.back(), done));
+    hal.tx.clear();
+    hal.rx.push_back(sync(5000));
+    ASSERT_EQ(loop.poll(fw), 1);
+    for (const Frame& f : hal.tx) EXPECT_NE(f.id, msg::LockstepMode::kId) << "declared twice";
+  }
+}
+
+// Inputs at their own times over 3 s: encoders every 1 ms, the gyro every 5 ms (2 ms after the
+// cycle), GNSS and heading every 100 ms (3 ms after it), as the bench publishes them.
+std::vector<Frame> inputsAt(std::uint64_t t_us, const RobotConfig& config) {
+  std::vector<Frame> in;
+  const std::int32_t counts = static_cast<std::int32_t>(t_us / 1000) * 3;  // a steady forward speed
+  in.push_back(msg::pack(msg::Encoders{.left_count = counts, .right_count = counts}));
+  if (t_us % 5000 == 2000) in.push_back(msg::pack(msg::ImuGyro{.gyro_z = 0.01f}));
+  if (t_us % 100000 == 3000) {
+    in.push_back(msg::pack(msg::GnssFix{.latitude_raw = config.nav.origin_lat_e7, .longitude_raw = config.nav.origin_lon_e7}));
+    in.push_back(msg::pack(msg::ImuHeading{.heading = 0.0f}));
+  }
+  return in;
+}
+
+std::vector<Frame> withoutStepDones(const std::vector<Frame>& tx) {
+  std::vector<Frame> out;
+  for (const Frame& f : tx)
+    if (f.id != msg::StepDone::kId) out.push_back(f);
+  return out;
+}
+
+TEST(LockstepLoop, LatchedInputsHandledAtTheirMarksGiveTheFramesOfExactDelivery) {
+  const RobotConfig config;
+  QueueHal exact_hal, latched_hal;
+  Firmware exact_fw(config, exact_hal), latched_fw(config, latched_hal);
+  LockstepLoop exact(exact_hal), latched(latched_hal);
+  constexpr std::uint64_t kEnd = 3000000, kCycle = 5000;
+  // Exact: a stop at every publish time, the inputs just before its SYNC.
+  for (std::uint64_t t = 0; t <= kEnd; t += 1000) {
+    for (const Frame& f : inputsAt(t, config)) exact_hal.rx.push_back(f);
+    if (t % kCycle == 0 || !inputsAt(t, config).empty()) exact_hal.rx.push_back(sync(t));
+    exact.poll(exact_fw);
+  }
+  // Latched: a stop every cycle, each publish time's inputs after their TIME_MARK.
+  for (std::uint64_t c = 0; c <= kEnd; c += kCycle) {
+    for (std::uint64_t t = c == 0 ? 0 : c - kCycle + 1000; t <= c; t += 1000) {
+      latched_hal.rx.push_back(mark(t));
+      for (const Frame& f : inputsAt(t, config)) latched_hal.rx.push_back(f);
+    }
+    latched_hal.rx.push_back(sync(c));
+    latched.poll(latched_fw);
+  }
+  const std::vector<Frame> a = withoutStepDones(exact_hal.tx), b = withoutStepDones(latched_hal.tx);
+  ASSERT_GT(a.size(), 600u);  // a WHEEL_CMD per cycle and the reports
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    ASSERT_EQ(a[i].id, b[i].id) << "frame " << i;
+    ASSERT_EQ(0, std::memcmp(a[i].data, b[i].data, 8)) << "frame " << i << ", id 0x" << std::hex << a[i].id;
+  }
+  EXPECT_TRUE(latched_fw.estimator().started());
+  EXPECT_GT(latched_fw.estimator().speed(), 0.1f);
+  EXPECT_EQ(latched.overflows(), 0u);
 }
 
 }  // namespace

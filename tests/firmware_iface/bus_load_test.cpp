@@ -26,14 +26,17 @@ TEST(BusLoad, RobotCatalogueStaysUnderFortyPercentAtOneMegabit) {
   for (const std::string& e : load.event) std::printf(" %s", e.c_str());
   std::printf("\n");
   EXPECT_LT(load.fraction, 0.40);
-  EXPECT_EQ(load.event.size(), 3u);  // SYNC, BENCH_CONTROL, STEP_DONE
-  // On a real bus in lockstep, add one SYNC and one STEP_DONE per stop; the bench stops at
-  // least every 5 ms (the encoders' and the control loop's period).
-  const double stops_per_s = 200.0;
-  const double lockstep = stops_per_s * (worstCaseFrameBits(dbc.find("SYNC")->dlc, false) +
-                                         worstCaseFrameBits(dbc.find("STEP_DONE")->dlc, false));
-  std::printf("  with lockstep at %.0f stops/s: %.2f %%\n", stops_per_s, 100.0 * (load.bits_per_s + lockstep) / 1e6);
-  EXPECT_LT((load.bits_per_s + lockstep) / 1e6, 0.40);
+  EXPECT_EQ(load.event.size(), 5u);  // SYNC, BENCH_CONTROL, TIME_MARK, STEP_DONE, LOCKSTEP_MODE
+  // On a real bus in lockstep, add one SYNC and one STEP_DONE per stop: exact delivery stops at
+  // every publish time (410 per simulated second in paper_16_balls.yaml), latched at the 5 ms
+  // cycle with about two TIME_MARKs per stop (docs/lockstep.md).
+  const double step = worstCaseFrameBits(dbc.find("SYNC")->dlc, false) + worstCaseFrameBits(dbc.find("STEP_DONE")->dlc, false);
+  const double exact = 410.0 * step;
+  const double latched = 200.0 * (step + 2.05 * worstCaseFrameBits(dbc.find("TIME_MARK")->dlc, false));
+  std::printf("  with lockstep: exact %.2f %%, latched %.2f %%\n", 100.0 * (load.bits_per_s + exact) / 1e6,
+              100.0 * (load.bits_per_s + latched) / 1e6);
+  EXPECT_LT((load.bits_per_s + exact) / 1e6, 0.40);
+  EXPECT_LT(latched, exact);
   // The camera's detections are counted at their burst size.
   for (const MessageLoad& m : load.periodic)
     if (m.name == "CAMERA_DETECTION") {

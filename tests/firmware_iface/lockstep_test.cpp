@@ -144,6 +144,76 @@ TEST(Lockstep, InProcessFirmwareRunsInTheBenchsThreadBetweenBeginAndFinish) {
   EXPECT_THROW(bench.begin(5_ms, {}), std::invalid_argument);  // time never runs backwards
 }
 
+// The frames the bench sent for one stop, as the firmware's end read them (up to the SYNC).
+std::vector<CanFrame> stopBatch(Transport& fw_end) {
+  std::vector<CanFrame> got;
+  for (;;) {
+    const Received r = fw_end.receive(1s);
+    if (r.status != IoStatus::Ok) return got;
+    got.push_back(r.frame);
+    std::uint64_t t = 0;
+    if (fw::parseSync(toFirmware(r.frame), t)) return got;
+  }
+}
+
+TEST(Lockstep, LatchedSendsATimeMarkBeforeEachGroupOfInputsAndExactNone) {
+  const Catalogue cat = Catalogue::robot();
+  CanFrame enc, gyro;
+  cat.encode(Group::Encoders, {10, 20}, enc);
+  cat.encode(Group::ImuGyro, {0, 0, 0.1, 0}, gyro);
+  const std::vector<TimedFrame> inputs{{1_ms, enc}, {2_ms, enc}, {2_ms, gyro}, {5_ms, enc}};
+  for (const Delivery d : {Delivery::Exact, Delivery::Latched}) {
+    auto [bench_end, fw_end] = UnixTransport::pair();
+    LockstepBench bench(*bench_end, cat, {.delivery = d});
+    EXPECT_EQ(bench.latched(), d == Delivery::Latched);
+    fw_end->send(fromFirmware(fw::makeStepDone(5000, 5000)));
+    ASSERT_EQ(bench.begin(5_ms, inputs), StepOutcome::Status::Done);
+    ASSERT_EQ(bench.finish().status, StepOutcome::Status::Done);
+    std::vector<std::string> sent;
+    for (const CanFrame& f : stopBatch(*fw_end)) {
+      std::uint64_t t = 0;
+      if (fw::parseTimeMark(toFirmware(f), t)) sent.push_back("mark " + std::to_string(t));
+      else if (fw::parseSync(toFirmware(f), t)) sent.push_back("sync " + std::to_string(t));
+      else sent.push_back(f.id == enc.id ? "enc" : "gyro");
+    }
+    const std::vector<std::string> want =
+        d == Delivery::Latched
+            ? std::vector<std::string>{"mark 1000", "enc", "mark 2000", "enc", "gyro", "mark 5000", "enc", "sync 5000"}
+            : std::vector<std::string>{"enc", "enc", "gyro", "enc", "sync 5000"};
+    EXPECT_EQ(sent, want);
+    EXPECT_EQ(bench.timeMarks(), d == Delivery::Latched ? 3u : 0u);
+  }
+}
+
+TEST(Lockstep, DeliversLatchedFromTheStopAfterTheFirmwareDeclaresIt) {
+  const Catalogue cat = Catalogue::robot();
+  auto [bench_end, fw_end] = UnixTransport::pair();
+  LockstepBench bench(*bench_end, cat);  // Declared: exact until the firmware says otherwise
+  EXPECT_FALSE(bench.latched());
+  EXPECT_FALSE(bench.declared().has_value());
+  fw_end->send(fromFirmware(fw::msg::pack(fw::msg::LockstepMode{.delivery = fw::msg::LockstepMode::Delivery::Latched})));
+  fw_end->send(fromFirmware(fw::makeStepDone(0, 5000)));
+  const StepOutcome o = bench.step(0_ms, {});
+  ASSERT_EQ(o.status, StepOutcome::Status::Done);
+  EXPECT_EQ(o.from_firmware.size(), 1u);  // the declaration is one of the firmware's frames
+  EXPECT_EQ(bench.declared(), Delivery::Latched);
+  EXPECT_TRUE(bench.latched());
+  LockstepBench forced(*bench_end, cat, {.delivery = Delivery::Exact});
+  fw_end->send(fromFirmware(fw::msg::pack(fw::msg::LockstepMode{.delivery = fw::msg::LockstepMode::Delivery::Latched})));
+  fw_end->send(fromFirmware(fw::makeStepDone(0, 5000)));
+  ASSERT_EQ(forced.step(0_ms, {}).status, StepOutcome::Status::Done);
+  EXPECT_EQ(forced.declared(), Delivery::Latched);
+  EXPECT_FALSE(forced.latched());  // the scenario's choice wins
+}
+
+TEST(Lockstep, RefusesAnInputPublishedAfterItsStop) {
+  const Catalogue cat = Catalogue::robot();
+  auto [bench_end, fw_end] = UnixTransport::pair();
+  LockstepBench bench(*bench_end, cat, {.delivery = Delivery::Latched});
+  const std::vector<TimedFrame> late{{6_ms, CanFrame{}}};
+  EXPECT_THROW(bench.begin(5_ms, late), std::invalid_argument);
+}
+
 TEST(Lockstep, RefusesACatalogueWithoutSyncAndStepDone) {
   Dbc dbc = parseDbc("BO_ 1 WHEELS: 4 F\n SG_ L : 0|16@1- (1,0) [-1000|1000] \"rpm\" B\n"
                      " SG_ R : 16|16@1- (1,0) [-1000|1000] \"rpm\" B\n");
@@ -153,15 +223,35 @@ TEST(Lockstep, RefusesACatalogueWithoutSyncAndStepDone) {
   EXPECT_THROW(LockstepBench(*a, cat), ConfigError);
 }
 
-TEST(Lockstep, TimeWrapsAtTheWidthOfTheBoundField) {
-  // A firmware whose SYNC carries a 32-bit microsecond time: it wraps after 71.6 minutes.
+// A firmware's own catalogue: wheels, and SYNC and STEP_DONE as TICK and TOCK with a `bits`-wide
+// time (at most 40: TOCK's wake-up follows in the same 8 bytes); no TIME_MARK, no LOCKSTEP_MODE.
+Catalogue tickTockCatalogue(int bits) {
+  const std::string b = std::to_string(bits), max = std::to_string((std::uint64_t{1} << bits) - 1);
   Dbc dbc = parseDbc(
       "BO_ 1 WHEELS: 4 F\n SG_ L : 0|16@1- (1,0) [-1000|1000] \"rpm\" B\n SG_ R : 16|16@1- (1,0) [-1000|1000] \"rpm\" B\n"
-      "BO_ 2 TICK: 4 B\n SG_ T : 0|32@1+ (1,0) [0|4294967295] \"us\" F\n"
-      "BO_ 3 TOCK: 8 F\n SG_ T : 0|32@1+ (1,0) [0|4294967295] \"us\" B\n SG_ W : 32|24@1+ (1,0) [0|16777215] \"us\" B\n");
-  const Catalogue cat(std::move(dbc), parseSignalMap("version: 1\nsignals:\n  wheel_cmd.left_rpm: WHEELS.L\n"
-                                                     "  wheel_cmd.right_rpm: WHEELS.R\n  sync.time_us: TICK.T\n"
-                                                     "  step_done.time_us: TOCK.T\n  step_done.next_wakeup_us: TOCK.W\n"));
+      "BO_ 2 TICK: " + std::to_string(bits / 8) + " B\n SG_ T : 0|" + b + "@1+ (1,0) [0|" + max + "] \"us\" F\n"
+      "BO_ 3 TOCK: 8 F\n SG_ T : 0|" + b + "@1+ (1,0) [0|" + max + "] \"us\" B\n SG_ W : " + b +
+      "|24@1+ (1,0) [0|16777215] \"us\" B\n");
+  return Catalogue(std::move(dbc), parseSignalMap("version: 1\nsignals:\n  wheel_cmd.left_rpm: WHEELS.L\n"
+                                                  "  wheel_cmd.right_rpm: WHEELS.R\n  sync.time_us: TICK.T\n"
+                                                  "  step_done.time_us: TOCK.T\n  step_done.next_wakeup_us: TOCK.W\n"));
+}
+
+TEST(Lockstep, RefusesToForceLatchedOnACatalogueWithoutTimeMark) {
+  const Catalogue cat = tickTockCatalogue(40);
+  auto [a, b] = UnixTransport::pair();
+  EXPECT_NO_THROW(LockstepBench(*a, cat));  // declared: it stays exact, whatever the firmware says
+  try {
+    LockstepBench bench(*a, cat, {.delivery = Delivery::Latched});
+    ADD_FAILURE() << "forced latched without TIME_MARK";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("lockstep.delivery"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Lockstep, TimeWrapsAtTheWidthOfTheBoundField) {
+  // A firmware whose SYNC carries a 32-bit microsecond time: it wraps after 71.6 minutes.
+  const Catalogue cat = tickTockCatalogue(32);
   auto [bench_end, fw_end] = UnixTransport::pair();
   LockstepBench bench(*bench_end, cat);
   const SimTime t = SimTime::us((std::int64_t{1} << 32) + 1234);  // past the wrap

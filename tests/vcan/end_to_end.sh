@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Inside the vcan VM: a smoke run with the host firmware process attached over socketcan://vcan0,
 # while candump records the bus; the frames the bench logged must be exactly those on the bus
-# (less SYNC and STEP_DONE, which the bench's frames.log leaves out), in the same order.
+# (less SYNC, STEP_DONE and TIME_MARK, which the bench's frames.log leaves out), in the same order.
 set -u
 build=$1
 out=$(mktemp -d)
@@ -26,7 +26,7 @@ for name in ("commands", "cycles", "latency", "protocol"):
     assert ok[name], f"check {name} failed over SocketCAN: {[c for c in r['checks'] if c['name'] == name]}"
 logged = [l.split()[2] for l in open(f"{out}/run/frames.log") if l.strip()]
 bus = [l.split()[2] for l in open(f"{out}/candump.log") if l.strip()]
-bus = [f for f in bus if not f.startswith(("010#", "012#"))]
+bus = [f for f in bus if not f.startswith(("010#", "012#", "013#"))]  # SYNC, STEP_DONE, TIME_MARK
 assert len(logged) > 10000, f"only {len(logged)} frames logged"
 assert logged == bus, f"frames.log and candump differ: {len(logged)} vs {len(bus)} frames; first difference at " + \
     str(next(i for i, (a, b) in enumerate(zip(logged + [None], bus + [None])) if a != b))

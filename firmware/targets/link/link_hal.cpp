@@ -64,6 +64,18 @@ bool LinkHal::receive(fw::Frame& out) {
   return true;
 }
 
-bool LinkHal::transmit(const fw::Frame& f) { return link_.send(fromFirmware(f)) == fwif::IoStatus::Ok; }
+bool LinkHal::transmit(const fw::Frame& f) {
+  if (outbox_.size() >= kOutbox && !flush()) return false;
+  outbox_.push_back(fromFirmware(f));
+  return true;
+}
+
+bool LinkHal::flush() {
+  if (outbox_.empty()) return true;
+  const bool ok = link_.sendAll(outbox_) == fwif::IoStatus::Ok;
+  if (!ok) ++flush_failures_;
+  outbox_.clear();
+  return ok;
+}
 
 }  // namespace hil::fwlink

@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cstdint>
 #include <optional>
+#include <vector>
 
 #include "firmware/core/hal.hpp"
 #include "firmware_iface/transport.hpp"
@@ -26,7 +27,12 @@ class LinkHal final : public fw::Hal {
 
   std::uint64_t micros() override;
   bool receive(fw::Frame& out) override;
+  // Queues the frame; flush() sends what is queued in one go (unix: one sendmmsg, one wake-up of
+  // the bench), as a UART or CAN driver's TX queue would. A full queue flushes first.
   bool transmit(const fw::Frame& f) override;
+  // Sends the queued frames; false (and counted) when the link refused them.
+  bool flush();
+  std::uint64_t flushFailures() const { return flush_failures_; }
   std::uint32_t cycles() override;
   std::uint32_t cyclesPerMicrosecond() override { return 1000; }  // the counter counts ns
 
@@ -43,6 +49,9 @@ class LinkHal final : public fw::Hal {
   std::chrono::steady_clock::time_point start_;
   std::optional<fw::Frame> pending_;
   std::uint64_t ignored_ = 0;
+  static constexpr std::size_t kOutbox = 64;
+  std::vector<fwif::CanFrame> outbox_;
+  std::uint64_t flush_failures_ = 0;
 };
 
 }  // namespace hil::fwlink

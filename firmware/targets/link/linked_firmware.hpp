@@ -16,8 +16,10 @@ namespace hil::fwlink {
 
 class LinkedFirmware {
  public:
+  // `delivery`: what its lockstep loop declares (the reference firmware can take its inputs latched).
   explicit LinkedFirmware(fwif::Transport& link, const fw::RobotConfig& config = {},
-                          CycleClock clock = CycleClock::Simulated);
+                          CycleClock clock = CycleClock::Simulated,
+                          fw::LockstepLoop::Delivery delivery = fw::LockstepLoop::Delivery::Latched);
 
   // Lockstep: handles every frame waiting on the link, answering each SYNC; never blocks.
   int pollLockstep();
