@@ -30,6 +30,7 @@ add_subdirectory(fault_injection)
 add_subdirectory(firmware/core)
 add_subdirectory(firmware/targets/link)
 add_subdirectory(firmware/targets/host)
+include(cmake/Stm32f4Target.cmake)
 add_subdirectory(bench)
 
 add_subdirectory(tools)

@@ -9,8 +9,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   # third-party tools the tests check the bench against
   python3-can python3-serial socat tshark can-utils nodejs
-  # the firmware core's Cortex-M4F build check (tests/firmware/cross_build_check.sh)
-  gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib
+  # the STM32F4 firmware (firmware/targets/stm32f4) and its self-test under QEMU's netduinoplus2
+  gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm
   # the SocketCAN VM (scripts/vcan-vm): QEMU, a static busybox, xz for the kernel image
   qemu-system-x86 busybox-static xz-utils
 )

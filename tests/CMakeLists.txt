@@ -189,6 +189,11 @@ hil_add_test(hil_firmware_crosscheck_tests
 add_test(NAME FirmwareCoreBuildsForCortexM4WithoutHeapExceptionsOrDouble
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/firmware/cross_build_check.sh ${PROJECT_SOURCE_DIR} ${HIL_GENERATED_DIR})
 set_tests_properties(FirmwareCoreBuildsForCortexM4WithoutHeapExceptionsOrDouble PROPERTIES LABELS "firmware;cross" SKIP_RETURN_CODE 77)
+# The same core linked into an STM32F4 ELF (firmware/targets/stm32f4) and run under QEMU.
+add_test(NAME Stm32f4SelfTestPassesUnderQemuTwiceWithTheSameFigures
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/firmware/stm32f4_self_test.sh ${PROJECT_BINARY_DIR}/stm32f4/hil_stm32f4_self_test.elf
+          ${PROJECT_BINARY_DIR}/stm32f4/hil_stm32f4_fault_test.elf)
+set_tests_properties(Stm32f4SelfTestPassesUnderQemuTwiceWithTheSameFigures PROPERTIES LABELS "firmware;cross;qemu" SKIP_RETURN_CODE 77 TIMEOUT 150)
 
 # docs/scenario.md's key tables are the describe() lists' (tools/hil_config_doc --write updates them).
 add_test(NAME ScenarioDocKeyTablesMatchTheDescribeLists

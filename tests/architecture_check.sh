@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Fails when an include points against DESIGN.md's dependency direction:
-# bench -> {fault_injection, plant, firmware_iface} -> common, and firmware/core -> nothing.
+# bench -> {fault_injection, plant, firmware_iface} -> common, firmware/core -> nothing, and
+# the STM32F4 target -> firmware/core only.
 # GENERATED_DIR (optional): the code the build generated from robot.dbc, held to the same rules.
 set -u
 root=${1:-.}
@@ -21,6 +22,7 @@ forbid plant firmware_iface fault_injection bench firmware
 forbid firmware_iface plant fault_injection bench firmware
 forbid fault_injection bench firmware
 forbid firmware/core common plant firmware_iface fault_injection bench
+forbid firmware/targets/stm32f4 common plant firmware_iface fault_injection bench
 if [ -n "$generated" ]; then
   forbid "$generated/firmware_iface" plant fault_injection bench firmware
   forbid "$generated/firmware/core" common plant firmware_iface fault_injection bench

@@ -22,6 +22,8 @@ out, rc = sys.argv[1], int(sys.argv[2])
 r = json.load(open(f"{out}/run/report.json"))
 assert r["verdict"] in ("pass", "fail"), f"verdict {r['verdict']}: {r['reason']}"
 ok = {c["name"]: c["passed"] for c in r["checks"]}
+# The reference firmware declares latched delivery: over the bus too, the bench then stops only at its wake-ups.
+assert r["lockstep"]["delivery"].startswith("latched"), f"delivery: {r['lockstep']['delivery']}"
 for name in ("commands", "cycles", "latency", "protocol"):
     assert ok[name], f"check {name} failed over SocketCAN: {[c for c in r['checks'] if c['name'] == name]}"
 logged = [l.split()[2] for l in open(f"{out}/run/frames.log") if l.strip()]
@@ -30,6 +32,6 @@ bus = [f for f in bus if not f.startswith(("010#", "012#", "013#"))]  # SYNC, ST
 assert len(logged) > 10000, f"only {len(logged)} frames logged"
 assert logged == bus, f"frames.log and candump differ: {len(logged)} vs {len(bus)} frames; first difference at " + \
     str(next(i for i, (a, b) in enumerate(zip(logged + [None], bus + [None])) if a != b))
-print(f"socketcan end to end: {len(logged)} frames on vcan0, identical in frames.log and candump; checks "
+print(f"socketcan end to end ({r['lockstep']['delivery']}, {r['lockstep_stops']} stops): {len(logged)} frames on vcan0, identical in frames.log and candump; checks "
       f"commands, cycles, latency, protocol passed; bench exit {rc} ({r['reason']})")
 PY

@@ -1,0 +1,22 @@
+#pragma once
+// The STM32F407's core peripherals the firmware uses, as QEMU's netduinoplus2 models them:
+// SysTick (the 1 ms time base), the cycle counter (DWT_CYCCNT where it counts, else SysTick's
+// down-counter: cycles() says which) and the stack's high-water mark by painting. No clock
+// set-up: QEMU's RCC is a stub whose ready bits never rise, so the core runs at its reset clock.
+
+#include <cstdint>
+
+namespace stm32 {
+
+inline constexpr std::uint32_t kCoreHz = 168000000;  // the F407 at full speed (QEMU's model clock)
+
+enum class CycleSource : std::uint8_t { Dwt, SysTick };
+
+void startSysTick();                // 1 ms interrupts; millis() counts them
+std::uint32_t millis();
+std::uint64_t micros();             // from millis() and SysTick's down-counter
+std::uint32_t cycles();             // free-running, wraps at 32 bits
+CycleSource cycleSource();          // which counter cycles() reads (decided by startSysTick)
+std::uint32_t stackHighWater();     // bytes of stack ever used (painted at reset)
+
+}  // namespace stm32
