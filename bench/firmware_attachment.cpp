@@ -2,7 +2,11 @@
 
 #include <elf.h>
 #include <link.h>
+#include <sys/socket.h>
+#include <sys/un.h>
 #include <unistd.h>
+
+#include <thread>
 
 #include <cstring>
 #include <fstream>
@@ -11,6 +15,7 @@
 #include "common/hash.hpp"
 #include "firmware/targets/link/linked_firmware.hpp"
 #include "firmware_iface/link_url.hpp"
+#include "firmware_iface/slcan_transport.hpp"
 
 namespace hil::bench {
 namespace {
@@ -81,8 +86,11 @@ std::vector<std::string> commandWithLink(const std::string& command, const std::
 }  // namespace
 
 AttachedFirmware::AttachedFirmware(const FirmwareSpec& spec, const std::filesystem::path& out) {
-  if (spec.kind == FirmwareSpec::Kind::Reference) startInProcess();
-  else startProgram(spec, out);
+  switch (spec.kind) {
+    case FirmwareSpec::Kind::Reference: startInProcess(); break;
+    case FirmwareSpec::Kind::Exec: startProgram(spec, out); break;
+    case FirmwareSpec::Kind::Qemu: startQemu(spec.command, out); break;
+  }
 }
 
 AttachedFirmware::~AttachedFirmware() {
@@ -145,8 +153,49 @@ void AttachedFirmware::awaitConnection(const std::string& url) {
   if (!link_) failure_ = "the firmware did not connect to " + url + (child_->running() ? " within 10 s" : " (it exited)");
 }
 
+void AttachedFirmware::startQemu(const std::string& elf, const std::filesystem::path& out) {
+  if (!std::filesystem::is_regular_file(elf)) throw ConfigError("firmware", "qemu:" + elf + ": no such file");
+  const std::string qemu = findProgram("qemu-system-arm");
+  if (::access(qemu.c_str(), X_OK) != 0)
+    throw ConfigError("firmware", "qemu: qemu-system-arm not found (Debian: apt-get install qemu-system-arm)");
+  socket_path_ = "/tmp/hilbench-" + std::to_string(::getpid()) + "-usart.sock";
+  ::unlink(socket_path_.c_str());
+  // One emulated instruction per 8 ns (-icount): the firmware's cycle counts are the same run to
+  // run. QEMU listens on the USART's socket; semihosting prints a guest fault to its stderr.
+  const std::vector<std::string> argv{qemu, "-M", "netduinoplus2", "-nographic", "-monitor", "none",
+                                      "-semihosting-config", "enable=on,target=native", "-icount", "shift=3,align=off,sleep=off",
+                                      "-chardev", "socket,id=usart1,path=" + socket_path_ + ",server=on,wait=off",
+                                      "-serial", "chardev:usart1", "-kernel", elf};
+  try {
+    child_ = std::make_unique<ChildProcess>(argv, out.empty() ? "" : (out / "firmware.stderr.log").string());
+  } catch (const std::runtime_error& e) {
+    throw ConfigError("firmware", e.what());
+  }
+  std::string command;
+  for (const std::string& a : argv) command += (command.empty() ? "" : " ") + a;
+  identity_ = elf + " under " + command;
+  hash_ = fileHash(elf);
+  emulated_ = true;
+  for (int waited = 0; waited < 100 && !link_ && child_->running(); ++waited) {  // 10 s for QEMU to listen
+    const int fd = ::socket(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0);
+    sockaddr_un a{};
+    a.sun_family = AF_UNIX;
+    std::strncpy(a.sun_path, socket_path_.c_str(), sizeof a.sun_path - 1);
+    if (fd >= 0 && ::connect(fd, reinterpret_cast<const sockaddr*>(&a), sizeof a) == 0) {
+      link_ = std::make_unique<fwif::SlcanTransport>(fd, fwif::SlcanTransport::Role::Host, "slcan+unix://" + socket_path_);
+      break;
+    }
+    if (fd >= 0) ::close(fd);
+    std::this_thread::sleep_for(100ms);
+  }
+  if (!link_) failure_ = "QEMU did not open the USART's socket " + socket_path_ + (child_->running() ? " within 10 s" : " (it exited)");
+}
+
 void AttachedFirmware::adjust(fwif::LockstepOptions& lockstep) const {
-  if (!on_bus_) return;
+  if (!on_bus_ && !emulated_) return;
+  // On a bus a firmware still starting misses frames; QEMU's USART drops the bytes that come
+  // before the guest enables it. The first SYNC is repeated until answered (a mangled one is
+  // a bad line to the firmware, a repeated answer a stale STEP_DONE to the bench).
   lockstep.first_sync_retry = std::chrono::milliseconds(100);  // until the firmware is listening
   lockstep.first_step_timeout = std::chrono::milliseconds(10000);
 }

@@ -2,7 +2,8 @@
 // The firmware under test on the far end of the bench's link, in one place: the in-process
 // reference firmware over inproc://, or a program started with the link's URL — listening on a
 // unix:// socket the bench creates (waiting up to 10 s for it to connect) or on a CAN bus
-// (socketcan://). Later attachments (QEMU, a board) go here too. It knows what ran (in words,
+// (socketcan://) — or an STM32F4 ELF under QEMU's netduinoplus2, its USART1 on a socket the
+// bench connects to, SLCAN over it. A board goes here too. It knows what ran (in words,
 // and the hash of its executable) and what its link needs from lockstep. On destruction a child
 // process is stopped before its link goes.
 
@@ -47,6 +48,7 @@ class AttachedFirmware {
  private:
   void startInProcess();
   void startProgram(const FirmwareSpec& spec, const std::filesystem::path& out);
+  void startQemu(const std::string& elf, const std::filesystem::path& out);
   std::string openLink(const std::string& link);  // the URL the program is given
   void awaitConnection(const std::string& url);
 
@@ -58,6 +60,7 @@ class AttachedFirmware {
   std::string socket_path_, identity_, failure_;
   std::chrono::microseconds spin_{0};
   std::uint64_t hash_ = 0;
+  bool emulated_ = false;  // under QEMU: a slow first step (boot), bytes at the emulated USART's pace
   bool on_bus_ = false;
 };
 

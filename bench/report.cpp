@@ -71,8 +71,10 @@ std::string junitXml(const Scenario& s, const RunResult& r) {
 std::string verdictTable(const Scenario& s, const RunResult& r) {
   std::ostringstream t;
   char b[256];
-  std::snprintf(b, sizeof b, "%s (seed %llu): %.1f s simulated in %.2f s wall (%.0fx)\n", s.name.c_str(),
-                static_cast<unsigned long long>(s.loop.seed), r.reached.toSeconds(), r.wall_seconds, realTimeFactor(r));
+  const double rtf = realTimeFactor(r);
+  std::snprintf(b, sizeof b, rtf < 10 ? "%s (seed %llu): %.1f s simulated in %.2f s wall (%.2fx)\n"
+                                      : "%s (seed %llu): %.1f s simulated in %.2f s wall (%.0fx)\n",
+                s.name.c_str(), static_cast<unsigned long long>(s.loop.seed), r.reached.toSeconds(), r.wall_seconds, rtf);
   t << b;
   std::snprintf(b, sizeof b, "  lockstep %s, %llu stops (%.0f per simulated s)\n", r.delivery.c_str(),
                 static_cast<unsigned long long>(r.stops), r.reached.toSeconds() > 0 ? static_cast<double>(r.stops) / r.reached.toSeconds() : 0.0);

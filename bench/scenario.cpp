@@ -55,10 +55,22 @@ std::string FirmwareSpec::fromText(const std::string& text, FirmwareSpec& out) {
     out.command = text.substr(5);
     return "";
   }
-  return "expected 'reference' or 'exec:PATH [ARGS…]', got '" + text + "'";
+  if (text.rfind("qemu:", 0) == 0 && text.size() > 5) {
+    out.kind = Kind::Qemu;
+    out.command = text.substr(5);
+    return "";
+  }
+  return "expected 'reference', 'exec:PATH [ARGS…]' or 'qemu:ELF', got '" + text + "'";
 }
 
-std::string FirmwareSpec::toText() const { return kind == Kind::Reference ? "reference" : "exec:" + command; }
+std::string FirmwareSpec::toText() const {
+  switch (kind) {
+    case Kind::Reference: return "reference";
+    case Kind::Exec: return "exec:" + command;
+    case Kind::Qemu: return "qemu:" + command;
+  }
+  return "reference";
+}
 
 FirmwareSpec parseFirmwareSpec(const std::string& text) {
   FirmwareSpec f;

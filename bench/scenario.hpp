@@ -17,12 +17,13 @@
 namespace hil::bench {
 
 struct FirmwareSpec {
-  enum class Kind : std::uint8_t { Reference, Exec };
+  enum class Kind : std::uint8_t { Reference, Exec, Qemu };
   Kind kind = Kind::Reference;  // the in-process reference firmware (inproc://)
-  std::string command;          // Exec: a command line; "{link}" becomes the link URL (else it is appended)
+  std::string command;          // Exec: a command line; "{link}" becomes the link URL (else it is appended). Qemu: the ELF
   std::string link = "unix";    // Exec: "unix" (a socket the bench creates) or a full link URL
 
-  // "reference" or "exec:PROGRAM ARGS…" (the link is a key of its own): the reason the text is
+  // "reference", "exec:PROGRAM ARGS…" (the link is a key of its own) or "qemu:ELF" (an STM32F4
+  // image under QEMU's netduinoplus2, SLCAN on its USART1): the reason the text is
   // not one ("" when it is), and back.
   static std::string fromText(const std::string& text, FirmwareSpec& out);
   std::string toText() const;
@@ -52,7 +53,7 @@ struct Scenario {
     a.field("seed", loop.seed, "", "every random stream of the run derives from it");
     a.field("duration", duration, "", "simulated; the run also ends end_after_standby after Standby");
     a.field("end_after_standby", end_after_standby, "", "how long to watch a robot that reports Standby");
-    a.field("firmware", firmware, "", "reference (in-process), or exec:PROGRAM ARGS ({link}: the link's URL)");
+    a.field("firmware", firmware, "", "reference (in-process), exec:PROGRAM ARGS ({link}: the link's URL) or qemu:ELF (STM32F4 under QEMU)");
     a.field("link", firmware.link, "", "exec only: unix, unix?spin_us=50 (both ends spin), socketcan://vcan0");
     a.section("catalogue", catalogue, "the firmware's messages: its DBC and signal map");
     a.section("lockstep", "the lockstep protocol", [&](auto& l) {

@@ -4,6 +4,7 @@
 #include <cstring>
 
 #include <fcntl.h>
+#include <sys/socket.h>
 #include <unistd.h>
 
 #include "common/error.hpp"
@@ -49,7 +50,12 @@ IoStatus SlcanTransport::writeAll(const std::string& bytes) {
   std::size_t done = 0;
   const auto deadline = std::chrono::steady_clock::now() + write_timeout_;
   while (done < bytes.size()) {
-    const ssize_t n = ::write(fd_, bytes.data() + done, bytes.size() - done);
+    // A socket (QEMU's USART chardev) whose peer went away must be an error, not a SIGPIPE.
+    ssize_t n = is_socket_ ? ::send(fd_, bytes.data() + done, bytes.size() - done, MSG_NOSIGNAL) : -1;
+    if (n < 0 && (!is_socket_ || errno == ENOTSOCK)) {
+      is_socket_ = false;
+      n = ::write(fd_, bytes.data() + done, bytes.size() - done);
+    }
     if (n > 0) {
       done += static_cast<std::size_t>(n);
       continue;

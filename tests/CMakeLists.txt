@@ -194,6 +194,21 @@ add_test(NAME Stm32f4SelfTestPassesUnderQemuTwiceWithTheSameFigures
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/firmware/stm32f4_self_test.sh ${PROJECT_BINARY_DIR}/stm32f4/hil_stm32f4_self_test.elf
           ${PROJECT_BINARY_DIR}/stm32f4/hil_stm32f4_fault_test.elf)
 set_tests_properties(Stm32f4SelfTestPassesUnderQemuTwiceWithTheSameFigures PROPERTIES LABELS "firmware;cross;qemu" SKIP_RETURN_CODE 77 TIMEOUT 150)
+# The STM32F4 firmware ELF driven by the bench under QEMU sends what the in-process one does.
+add_test(NAME QemuFirmwareSendsTheFramesOfTheInProcessFirmware
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/firmware/qemu_smoke.sh $<TARGET_FILE:hilbench>
+          ${PROJECT_BINARY_DIR}/stm32f4/hil_stm32f4_firmware.elf ${PROJECT_SOURCE_DIR}/bench/scenarios/smoke.yaml "5 s")
+set_tests_properties(QemuFirmwareSendsTheFramesOfTheInProcessFirmware PROPERTIES LABELS "bench;qemu" SKIP_RETURN_CODE 77 TIMEOUT 300)
+# The whole of paper_16_balls.yaml under QEMU (about 9 minutes): registered with
+# -DHIL_QEMU_LONG=ON, which .ci/run's last stage sets (label qemu_long).
+option(HIL_QEMU_LONG "Register the whole paper_16_balls.yaml run under QEMU as a ctest (label qemu_long)" OFF)
+if(HIL_QEMU_LONG)
+  add_test(NAME QemuFirmwareRunsPaper16BallsWithTheFramesOfTheInProcessFirmware
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/firmware/qemu_smoke.sh $<TARGET_FILE:hilbench>
+            ${PROJECT_BINARY_DIR}/stm32f4/hil_stm32f4_firmware.elf ${PROJECT_SOURCE_DIR}/bench/scenarios/paper_16_balls.yaml)
+  set_tests_properties(QemuFirmwareRunsPaper16BallsWithTheFramesOfTheInProcessFirmware PROPERTIES
+    LABELS "qemu_long" SKIP_RETURN_CODE 77 TIMEOUT 1500)
+endif()
 
 # docs/scenario.md's key tables are the describe() lists' (tools/hil_config_doc --write updates them).
 add_test(NAME ScenarioDocKeyTablesMatchTheDescribeLists

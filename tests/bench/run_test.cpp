@@ -218,6 +218,19 @@ TEST(Run, AFirmwareResetGoesAtOnceAndTheRestartedFirmwareGivesTheFramesOfExactDe
   EXPECT_LE(stopsPerSecond(latched), 201.0);
 }
 
+TEST(Run, AQemuFirmwareWithoutItsElfIsBadInputNamingTheFile) {
+  Scenario s = scripted("");
+  s.firmware = parseFirmwareSpec("qemu:/nonexistent/fw.elf");
+  EXPECT_EQ(s.firmware.kind, FirmwareSpec::Kind::Qemu);
+  EXPECT_EQ(s.firmware.toText(), "qemu:/nonexistent/fw.elf");
+  try {
+    runScenario(s, {});
+    ADD_FAILURE() << "ran without its ELF";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/fw.elf"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Run, AProgramThatCannotStartIsBadInput) {
   Scenario s = scripted("");
   s.firmware = parseFirmwareSpec("exec:/nonexistent/firmware");

@@ -23,7 +23,7 @@ add_library(fw_core STATIC
   ${core}/nn_pid.cpp ${core}/planners.cpp ${core}/pose_estimator.cpp ${core}/route.cpp
   ${core}/run_loops.cpp ${core}/stereo_locator.cpp ${core}/track_monitor.cpp
   ${HIL_GENERATED_DIR}/firmware/core/robot_messages.cpp)
-add_library(board STATIC board.cpp semihosting.cpp startup.cpp)
+add_library(board STATIC board.cpp semihosting.cpp slcan_hal.cpp startup.cpp usart.cpp)
 foreach(t fw_core board)
   target_include_directories(${t} PUBLIC ${HIL_SOURCE_DIR} ${HIL_GENERATED_DIR})
   target_compile_options(${t} PRIVATE -O2 -ffp-contract=off -ffunction-sections -fdata-sections
@@ -43,6 +43,8 @@ function(hil_stm32f4_elf name source)
     COMMAND arm-none-eabi-size ${name}.elf
     VERBATIM)
 endfunction()
+# The reference firmware, its link SLCAN on USART1 (firmware_main.cpp).
+hil_stm32f4_elf(hil_stm32f4_firmware firmware_main.cpp)
 # The core on the real ISA, exiting QEMU with its verdict (self_test.cpp).
 hil_stm32f4_elf(hil_stm32f4_self_test self_test.cpp)
 # Built to fault: the fault handler's report and exit status (fault_test.cpp).

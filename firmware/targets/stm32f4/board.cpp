@@ -1,14 +1,12 @@
 #include "firmware/targets/stm32f4/board.hpp"
 
+#include "firmware/targets/stm32f4/registers.hpp"
+
 extern "C" std::uint32_t _sstack, _estack;  // the linker script's stack limit and top
 
 namespace stm32 {
 namespace {
 
-template <std::uintptr_t kAddress>
-volatile std::uint32_t& reg() {
-  return *reinterpret_cast<volatile std::uint32_t*>(kAddress);
-}
 auto& kSysTickCtrl = reg<0xE000E010>();
 auto& kSysTickLoad = reg<0xE000E014>();
 auto& kSysTickVal = reg<0xE000E018>();

@@ -1,0 +1,35 @@
+// hil_stm32f4_firmware.elf: the reference firmware on the STM32F407, its link SLCAN on USART1,
+// driven in lockstep by the bench (`hilbench run --firmware qemu:build/stm32f4/hil_stm32f4_firmware.elf`).
+// The core lives in static storage; a BENCH_CONTROL Reset constructs it afresh there, as a
+// reset would leave a microcontroller's RAM, and its lockstep loop declares its delivery again.
+
+#include <new>
+
+#include "firmware/core/firmware.hpp"
+#include "firmware/core/run_loops.hpp"
+#include "firmware/targets/stm32f4/board.hpp"
+#include "firmware/targets/stm32f4/slcan_hal.hpp"
+#include "firmware/targets/stm32f4/usart.hpp"
+
+namespace {
+
+stm32::SlcanHal g_hal;
+const fw::RobotConfig g_config{};
+alignas(fw::Firmware) unsigned char g_core[sizeof(fw::Firmware)];  // ~24 KB, constructed in place
+
+}  // namespace
+
+int main() {
+  stm32::startSysTick();
+  stm32::usartStart();
+  auto* core = new (g_core) fw::Firmware(g_config, g_hal);
+  fw::LockstepLoop loop(g_hal);  // latched delivery, declared before the first STEP_DONE
+  for (;;) {
+    if (loop.poll(*core) == 0) asm volatile("wfi");  // until the next byte (or SysTick)
+    if (core->resetRequested()) {
+      core->~Firmware();
+      core = new (g_core) fw::Firmware(g_config, g_hal);
+      loop.restarted();
+    }
+  }
+}

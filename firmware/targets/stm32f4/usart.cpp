@@ -1,0 +1,58 @@
+#include "firmware/targets/stm32f4/usart.hpp"
+
+#include "firmware/targets/stm32f4/registers.hpp"
+
+namespace stm32 {
+namespace {
+
+auto& kSr = reg<0x40011000>();
+auto& kDr = reg<0x40011004>();
+auto& kCr1 = reg<0x4001100C>();
+auto& kNvicIser1 = reg<0xE000E104>();
+
+constexpr std::uint32_t kRxne = 1u << 5, kTxe = 1u << 7;
+constexpr std::uint32_t kUe = 1u << 13, kRxneie = 1u << 5, kTe = 1u << 3, kRe = 1u << 2;
+constexpr unsigned kRing = 4096;  // bytes: a latched stop's inputs are a few hundred
+
+volatile std::uint8_t g_ring[kRing];
+volatile unsigned g_head = 0, g_tail = 0;  // the interrupt writes tail, the main loop head
+volatile std::uint32_t g_dropped = 0;
+
+}  // namespace
+
+void usartStart() {
+  kCr1 = kUe | kTe | kRe | kRxneie;
+  kNvicIser1 = 1u << (37 - 32);
+}
+
+bool usartRead(std::uint8_t& byte) {
+  if (g_head == g_tail) return false;
+  byte = g_ring[g_head % kRing];
+  g_head = g_head + 1;
+  return true;
+}
+
+void usartWrite(const char* bytes, int n) {
+  for (int i = 0; i < n; ++i) {
+    while ((kSr & kTxe) == 0) {
+    }
+    kDr = static_cast<std::uint8_t>(bytes[i]);
+  }
+}
+
+std::uint32_t usartDropped() { return g_dropped; }
+
+}  // namespace stm32
+
+extern "C" void USART1_IRQHandler() {
+  using namespace stm32;
+  while ((kSr & kRxne) != 0) {
+    const auto b = static_cast<std::uint8_t>(kDr);
+    if (g_tail - g_head < kRing) {
+      g_ring[g_tail % kRing] = b;
+      g_tail = g_tail + 1;
+    } else {
+      g_dropped = g_dropped + 1;
+    }
+  }
+}
