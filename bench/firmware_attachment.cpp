@@ -3,10 +3,7 @@
 #include <elf.h>
 #include <link.h>
 #include <sys/socket.h>
-#include <sys/un.h>
 #include <unistd.h>
-
-#include <thread>
 
 #include <cstring>
 #include <fstream>
@@ -176,19 +173,18 @@ void AttachedFirmware::startQemu(const std::string& elf, const std::filesystem::
   identity_ = elf + " under " + command;
   hash_ = fileHash(elf);
   emulated_ = true;
+  std::string why;
   for (int waited = 0; waited < 100 && !link_ && child_->running(); ++waited) {  // 10 s for QEMU to listen
-    const int fd = ::socket(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0);
-    sockaddr_un a{};
-    a.sun_family = AF_UNIX;
-    std::strncpy(a.sun_path, socket_path_.c_str(), sizeof a.sun_path - 1);
-    if (fd >= 0 && ::connect(fd, reinterpret_cast<const sockaddr*>(&a), sizeof a) == 0) {
+    try {
+      const int fd = fwif::connectUnix(socket_path_, SOCK_STREAM, 100ms);
       link_ = std::make_unique<fwif::SlcanTransport>(fd, fwif::SlcanTransport::Role::Host, "slcan+unix://" + socket_path_);
-      break;
+    } catch (const fwif::TransportError& e) {
+      why = e.what();
     }
-    if (fd >= 0) ::close(fd);
-    std::this_thread::sleep_for(100ms);
   }
-  if (!link_) failure_ = "QEMU did not open the USART's socket " + socket_path_ + (child_->running() ? " within 10 s" : " (it exited)");
+  if (!link_)
+    failure_ = "QEMU did not open the USART's socket " + socket_path_ +
+               (child_->running() ? " within 10 s (" + why + ")" : " (it exited)");
 }
 
 void AttachedFirmware::adjust(fwif::LockstepOptions& lockstep) const {

@@ -55,10 +55,8 @@ void LockstepBench::forgetDeclarationOnReset(std::span<const TimedFrame> inputs)
   }
 }
 
-void LockstepBench::noteDeclaration(const CanFrame& f) {
-  Group g{};
-  GroupValues v{};
-  if (!marks_bound_ || catalogue_.decode(f, g, v) != DecodeStatus::Ok || g != Group::LockstepMode) return;
+void LockstepBench::noteDeclaration(const GroupValues& v) {
+  if (!marks_bound_) return;
   const auto d = views::LockstepMode::from(v).delivery;
   declared_ = d == views::LockstepMode::Delivery::Latched ? Delivery::Latched : Delivery::Exact;
 }
@@ -136,7 +134,8 @@ StepOutcome LockstepBench::finish() {
     }
     Group g{};
     GroupValues v{};
-    if (catalogue_.decode(r.frame, g, v) == DecodeStatus::Ok && g == Group::StepDone) {
+    const bool decoded = catalogue_.decode(r.frame, g, v) == DecodeStatus::Ok;
+    if (decoded && g == Group::StepDone) {
       const auto echoed = static_cast<std::uint64_t>(std::llround(v[0]));
       if (echoed != (static_cast<std::uint64_t>(t.count()) & time_mask_)) {
         ++stale_;  // an answer to an earlier SYNC, after a timeout
@@ -147,7 +146,7 @@ StepOutcome LockstepBench::finish() {
       reached_ = t;
       return out;
     }
-    noteDeclaration(r.frame);
+    if (decoded && g == Group::LockstepMode) noteDeclaration(v);
     out.from_firmware.push_back(r.frame);
   }
 }

@@ -90,7 +90,7 @@ class LockstepBench {
   Transport& link_;
   const Catalogue& catalogue_;
   LockstepOptions options_;
-  void noteDeclaration(const CanFrame& f);
+  void noteDeclaration(const GroupValues& lockstep_mode);  // a LOCKSTEP_MODE the firmware sent
   void forgetDeclarationOnReset(std::span<const TimedFrame> inputs);
 
   std::vector<CanFrame> batch_;  // inputs + SYNC, sent together

@@ -5,6 +5,7 @@
 
 #include <fcntl.h>
 #include <sys/socket.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "common/error.hpp"
@@ -39,6 +40,8 @@ SlcanTransport::SlcanTransport(const LinkUrl& url)
 SlcanTransport::SlcanTransport(int fd, Role role, std::string url)
     : fd_(fd), url_(std::move(url)), role_(role), open_(role == Role::Host), write_timeout_(1000) {
   ::fcntl(fd_, F_SETFL, ::fcntl(fd_, F_GETFL) | O_NONBLOCK);  // every wait has a deadline
+  struct stat st {};
+  is_socket_ = ::fstat(fd_, &st) == 0 && S_ISSOCK(st.st_mode);
 }
 
 SlcanTransport::~SlcanTransport() {
@@ -51,11 +54,8 @@ IoStatus SlcanTransport::writeAll(const std::string& bytes) {
   const auto deadline = std::chrono::steady_clock::now() + write_timeout_;
   while (done < bytes.size()) {
     // A socket (QEMU's USART chardev) whose peer went away must be an error, not a SIGPIPE.
-    ssize_t n = is_socket_ ? ::send(fd_, bytes.data() + done, bytes.size() - done, MSG_NOSIGNAL) : -1;
-    if (n < 0 && (!is_socket_ || errno == ENOTSOCK)) {
-      is_socket_ = false;
-      n = ::write(fd_, bytes.data() + done, bytes.size() - done);
-    }
+    const ssize_t n = is_socket_ ? ::send(fd_, bytes.data() + done, bytes.size() - done, MSG_NOSIGNAL)
+                                 : ::write(fd_, bytes.data() + done, bytes.size() - done);
     if (n > 0) {
       done += static_cast<std::size_t>(n);
       continue;
@@ -70,17 +70,7 @@ IoStatus SlcanTransport::writeAll(const std::string& bytes) {
   return IoStatus::Ok;
 }
 
-IoStatus SlcanTransport::send(const CanFrame& frame) {
-  if (fd_ < 0) return IoStatus::Closed;
-  if (!sendable(frame)) {
-    ++stats_.send_failures;
-    return IoStatus::Error;
-  }
-  const IoStatus s = writeAll(encodeSlcan(frame));
-  if (s == IoStatus::Ok) ++stats_.sent;
-  else ++stats_.send_failures;
-  return s;
-}
+IoStatus SlcanTransport::send(const CanFrame& frame) { return sendAll(std::span(&frame, 1)); }
 
 IoStatus SlcanTransport::sendAll(std::span<const CanFrame> frames) {
   // One write for the batch (a lockstep step's inputs and SYNC): one wake-up of the reader.

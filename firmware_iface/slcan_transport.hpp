@@ -42,7 +42,7 @@ class SlcanTransport final : public Transport {
   std::string url_;
   Role role_;
   bool open_;  // the CAN channel (O … C), as the device sees it
-  bool is_socket_ = true;  // until a send says ENOTSOCK: a tty or pty takes write()
+  bool is_socket_ = false;  // a socket (QEMU's chardev) takes send(MSG_NOSIGNAL), a tty write()
   int opening_replies_ = 0;  // host: replies to C, Sn, O still expected
   std::chrono::milliseconds write_timeout_;
   SlcanReader reader_;

@@ -38,17 +38,16 @@ UnixTransport::UnixTransport(int fd, std::string url, std::chrono::milliseconds 
 
 UnixTransport::~UnixTransport() { posix::closeFd(fd_); }
 
-std::unique_ptr<UnixTransport> UnixTransport::connect(const std::string& path, std::chrono::milliseconds retry_for,
-                                                      std::chrono::milliseconds send_timeout) {
+int connectUnix(const std::string& path, int type, std::chrono::milliseconds retry_for) {
   const sockaddr_un a = address(path);
   const auto deadline = std::chrono::steady_clock::now() + retry_for;
   for (;;) {
     // Non-blocking: with the listener's backlog full, a blocking connect would wait for ever.
-    const int fd = ::socket(AF_UNIX, SOCK_SEQPACKET | SOCK_CLOEXEC | SOCK_NONBLOCK, 0);
+    const int fd = ::socket(AF_UNIX, type | SOCK_CLOEXEC | SOCK_NONBLOCK, 0);
     if (fd < 0) throw TransportError("unix://" + path + ": socket: " + std::strerror(errno));
     if (::connect(fd, reinterpret_cast<const sockaddr*>(&a), sizeof a) == 0) {
-      ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);  // receives block under SO_RCVTIMEO
-      return std::make_unique<UnixTransport>(fd, "unix://" + path, send_timeout);
+      ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);
+      return fd;
     }
     const int err = errno;
     ::close(fd);
@@ -57,6 +56,12 @@ std::unique_ptr<UnixTransport> UnixTransport::connect(const std::string& path, s
       throw TransportError("unix://" + path + ": connect: " + std::strerror(err));
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
+}
+
+std::unique_ptr<UnixTransport> UnixTransport::connect(const std::string& path, std::chrono::milliseconds retry_for,
+                                                      std::chrono::milliseconds send_timeout) {
+  // Blocking once connected: receives wait under SO_RCVTIMEO.
+  return std::make_unique<UnixTransport>(connectUnix(path, SOCK_SEQPACKET, retry_for), "unix://" + path, send_timeout);
 }
 
 std::pair<std::unique_ptr<UnixTransport>, std::unique_ptr<UnixTransport>> UnixTransport::pair() {

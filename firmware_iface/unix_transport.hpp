@@ -61,6 +61,10 @@ class UnixTransport final : public Transport {
   bool rx_closed_ = false;  // the peer's shutdown came in a batch, after the frames before it
 };
 
+// A connected AF_UNIX socket of `type` (SOCK_SEQPACKET, SOCK_STREAM) at `path`, blocking, retrying
+// while nothing listens there yet for up to `retry_for`. Throws TransportError naming the path.
+int connectUnix(const std::string& path, int type, std::chrono::milliseconds retry_for);
+
 class UnixListener {
  public:
   // Binds and listens at `path`, replacing a stale socket file. Throws TransportError.

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 
+#include "firmware/targets/stm32f4/registers.hpp"
 #include "firmware/targets/stm32f4/semihosting.hpp"
 
 extern "C" {
@@ -20,8 +21,6 @@ void USART1_IRQHandler() __attribute__((weak, alias("Default_Handler")));
 }
 
 namespace {
-
-volatile std::uint32_t& reg(std::uintptr_t address) { return *reinterpret_cast<volatile std::uint32_t*>(address); }
 
 constexpr int kIrqs = 82;  // the F407's interrupt lines
 constexpr int kUsart1Irq = 37;
@@ -46,7 +45,7 @@ constexpr VectorTable makeTable() {
 __attribute__((section(".isr_vector"), used)) const VectorTable g_vectors = makeTable();
 
 extern "C" void Reset_Handler() {
-  reg(0xE000ED88) |= 0xFu << 20;  // CPACR: CP10 and CP11 full access (the FPU)
+  stm32::reg<0xE000ED88>() |= 0xFu << 20;  // CPACR: CP10 and CP11 full access (the FPU)
   asm volatile("dsb\n isb" ::: "memory");
   const std::uint32_t* from = &_sidata;
   for (std::uint32_t* to = &_sdata; to < &_edata;) *to++ = *from++;
@@ -61,15 +60,15 @@ extern "C" void Reset_Handler() {
 extern "C" void Fault_Handler() {
   char b[24];
   stm32::hostWrite("FAULT: CFSR ");
-  stm32::hostWrite(stm32::hex(reg(0xE000ED28), b));
+  stm32::hostWrite(stm32::hex(stm32::reg<0xE000ED28>(), b));
   stm32::hostWrite(" HFSR ");
-  stm32::hostWrite(stm32::hex(reg(0xE000ED2C), b));
+  stm32::hostWrite(stm32::hex(stm32::reg<0xE000ED2C>(), b));
   stm32::hostWrite(" MMFAR ");
-  stm32::hostWrite(stm32::hex(reg(0xE000ED34), b));
+  stm32::hostWrite(stm32::hex(stm32::reg<0xE000ED34>(), b));
   stm32::hostWrite(" BFAR ");
-  stm32::hostWrite(stm32::hex(reg(0xE000ED38), b));
+  stm32::hostWrite(stm32::hex(stm32::reg<0xE000ED38>(), b));
   stm32::hostWrite(" ICSR ");
-  stm32::hostWrite(stm32::hex(reg(0xE000ED04), b));
+  stm32::hostWrite(stm32::hex(stm32::reg<0xE000ED04>(), b));
   stm32::hostWrite("\n");
   stm32::hostExit(3);
 }
