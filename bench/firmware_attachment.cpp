@@ -11,6 +11,7 @@
 #include "common/error.hpp"
 #include "common/hash.hpp"
 #include "firmware/targets/link/linked_firmware.hpp"
+#include "firmware_iface/cobs_transport.hpp"
 #include "firmware_iface/link_url.hpp"
 #include "firmware_iface/slcan_transport.hpp"
 
@@ -86,7 +87,7 @@ AttachedFirmware::AttachedFirmware(const FirmwareSpec& spec, const std::filesyst
   switch (spec.kind) {
     case FirmwareSpec::Kind::Reference: startInProcess(); break;
     case FirmwareSpec::Kind::Exec: startProgram(spec, out); break;
-    case FirmwareSpec::Kind::Qemu: startQemu(spec.command, out); break;
+    case FirmwareSpec::Kind::Qemu: startQemu(spec.command, spec.link, out); break;
   }
 }
 
@@ -104,7 +105,7 @@ void AttachedFirmware::startInProcess() {
 }
 
 std::string AttachedFirmware::openLink(const std::string& link) {
-  if (link == "unix" || link.rfind("unix?", 0) == 0) {  // "unix?spin_us=50": both ends spin
+  if (link.empty() || link == "unix" || link.rfind("unix?", 0) == 0) {  // "unix?spin_us=50": both ends spin
     socket_path_ = "/tmp/hilbench-" + std::to_string(::getpid()) + ".sock";
     const std::string url = "unix://" + socket_path_ + (link.size() > 4 ? link.substr(4) : "");
     const fwif::LinkUrl parsed = fwif::LinkUrl::parse(url);
@@ -150,7 +151,24 @@ void AttachedFirmware::awaitConnection(const std::string& url) {
   if (!link_) failure_ = "the firmware did not connect to " + url + (child_->running() ? " within 10 s" : " (it exited)");
 }
 
-void AttachedFirmware::startQemu(const std::string& elf, const std::filesystem::path& out) {
+namespace {
+
+// "QEMU emulator version 7.2.22 (…)", the first line `qemu --version` prints.
+std::string qemuVersion(const std::string& qemu) {
+  try {
+    ChildProcess v({qemu, "--version"});
+    if (v.wait(std::chrono::seconds(5)) == 0) {
+      const std::string text = v.stderrText();
+      return text.substr(0, text.find('\n'));
+    }
+  } catch (const std::runtime_error&) {
+  }
+  return "qemu-system-arm (version unknown)";
+}
+
+}  // namespace
+
+void AttachedFirmware::startQemu(const std::string& elf, const std::string& framing, const std::filesystem::path& out) {
   if (!std::filesystem::is_regular_file(elf)) throw ConfigError("firmware", "qemu:" + elf + ": no such file");
   const std::string qemu = findProgram("qemu-system-arm");
   if (::access(qemu.c_str(), X_OK) != 0)
@@ -170,21 +188,36 @@ void AttachedFirmware::startQemu(const std::string& elf, const std::filesystem::
   }
   std::string command;
   for (const std::string& a : argv) command += (command.empty() ? "" : " ") + a;
-  identity_ = elf + " under " + command;
+  identity_ = elf + " under " + qemuVersion(qemu) + ": " + command;
   hash_ = fileHash(elf);
   emulated_ = true;
   std::string why;
   for (int waited = 0; waited < 100 && !link_ && child_->running(); ++waited) {  // 10 s for QEMU to listen
     try {
       const int fd = fwif::connectUnix(socket_path_, SOCK_STREAM, 100ms);
-      link_ = std::make_unique<fwif::SlcanTransport>(fd, fwif::SlcanTransport::Role::Host, "slcan+unix://" + socket_path_);
+      if (framing == "slcan")
+        link_ = std::make_unique<fwif::SlcanTransport>(fd, fwif::SlcanTransport::Role::Host, "slcan+unix://" + socket_path_);
+      else
+        link_ = std::make_unique<fwif::CobsTransport>(fd, "cobs+unix://" + socket_path_);
     } catch (const fwif::TransportError& e) {
       why = e.what();
     }
   }
-  if (!link_)
-    failure_ = "QEMU did not open the USART's socket " + socket_path_ +
-               (child_->running() ? " within 10 s (" + why + ")" : " (it exited)");
+  if (!link_) {
+    const bool running = child_->running();
+    failure_ = "QEMU did not open the USART's socket " + socket_path_ + (running ? " within 10 s (" + why + ")" : "");
+    if (!running) failure_ += ": " + exitNote();
+  }
+}
+
+std::string AttachedFirmware::exitNote() {
+  if (!child_) return "";
+  const int status = child_->wait(std::chrono::milliseconds(500));  // a closed link: it is going
+  if (status < 0) return "";
+  std::string note = std::string(emulated_ ? "QEMU" : "the firmware") + " exited with status " + std::to_string(status);
+  const std::string err = child_->stderrText();
+  if (const auto at = err.rfind("FAULT:"); at != std::string::npos) note += ": " + err.substr(at, err.find('\n', at) - at);
+  return note;
 }
 
 void AttachedFirmware::adjust(fwif::LockstepOptions& lockstep) const {

@@ -3,7 +3,7 @@
 // reference firmware over inproc://, or a program started with the link's URL — listening on a
 // unix:// socket the bench creates (waiting up to 10 s for it to connect) or on a CAN bus
 // (socketcan://) — or an STM32F4 ELF under QEMU's netduinoplus2, its USART1 on a socket the
-// bench connects to, SLCAN over it. A board goes here too. It knows what ran (in words,
+// bench connects to, binary frames or SLCAN over it (docs/link_framing.md). A board goes here too. It knows what ran (in words,
 // and the hash of its executable) and what its link needs from lockstep. On destruction a child
 // process is stopped before its link goes.
 
@@ -42,13 +42,16 @@ class AttachedFirmware {
   const std::string& identity() const { return identity_; }          // what ran, over which link
   std::uint64_t hash() const { return hash_; }                        // FNV-1a of its executable (in-process: of the bench's build-id)
   const std::string& failure() const { return failure_; }            // why it never connected
+  // How a firmware process ended, for a verdict's reason: "QEMU exited with status 3: FAULT:
+  // CFSR …" (a guest fault's registers, from its stderr); "" while it runs or in-process.
+  std::string exitNote();
   // What the link needs from lockstep: on a bus the first SYNC is repeated until it is heard.
   void adjust(fwif::LockstepOptions& lockstep) const;
 
  private:
   void startInProcess();
   void startProgram(const FirmwareSpec& spec, const std::filesystem::path& out);
-  void startQemu(const std::string& elf, const std::filesystem::path& out);
+  void startQemu(const std::string& elf, const std::string& framing, const std::filesystem::path& out);
   std::string openLink(const std::string& link);  // the URL the program is given
   void awaitConnection(const std::string& url);
 

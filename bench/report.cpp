@@ -79,6 +79,13 @@ std::string verdictTable(const Scenario& s, const RunResult& r) {
   std::snprintf(b, sizeof b, "  lockstep %s, %llu stops (%.0f per simulated s)\n", r.delivery.c_str(),
                 static_cast<unsigned long long>(r.stops), r.reached.toSeconds() > 0 ? static_cast<double>(r.stops) / r.reached.toSeconds() : 0.0);
   t << b;
+  if (r.link_stats.bytes_sent > 0 && r.reached.toSeconds() > 0) {  // a serial line: its bytes bound an emulated run
+    const double per_s = 1e-3 / r.reached.toSeconds();
+    std::snprintf(b, sizeof b, "  link %s: %.1f KB sent, %.1f KB received per simulated s, %llu protocol errors\n", r.link.c_str(),
+                  static_cast<double>(r.link_stats.bytes_sent) * per_s, static_cast<double>(r.link_stats.bytes_received) * per_s,
+                  static_cast<unsigned long long>(r.link_stats.protocol_errors));
+    t << b;
+  }
   if (!s.catalogue.dbc.empty() || !r.dbc_warnings.empty()) {
     t << "  catalogue " << r.dbc << " + " << r.signal_map << ", " << r.dbc_warnings.size() << " tolerated irregularities\n";
     for (const std::string& w : r.dbc_warnings) t << "              " << w << "\n";

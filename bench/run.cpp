@@ -103,8 +103,12 @@ RunResult runScenario(const Scenario& s, const RunOptions& opt) {
   r.stops = loop.stops();
   r.delivery = describeDelivery(loop.lockstep());
   r.time_marks = loop.lockstep().timeMarks();
+  r.link = firmware.link().url();
+  r.link_stats = firmware.link().stats();
   const bool interrupted = interrupt.endsRun() && !standby.endsRun();
   r.verdict = loopVerdict(end, interrupted, s, r.reached, firmware.link(), r.reason);
+  if (end == LoopEnd::FirmwareGone || end == LoopEnd::FirmwareHang)
+    if (const std::string note = firmware.exitNote(); !note.empty()) r.reason += "; " + note;
   const bool failed_firmware = end != LoopEnd::Reached && end != LoopEnd::Ended;
   for (auto& c : checks) r.checks.push_back(c->finish(loop.plant().now(), failed_firmware));
   if (r.verdict == Verdict::Pass) judgeChecks(r);

@@ -28,6 +28,8 @@ struct RunResult {
   std::uint64_t stops = 0;
   std::string delivery;              // how the inputs went, and why: "latched (declared by the firmware)"
   std::uint64_t time_marks = 0;      // TIME_MARKs sent (latched delivery)
+  std::string link;                  // the link's URL
+  fwif::TransportStats link_stats;   // what went over it, the lockstep frames included
   std::string firmware;              // what ran, in words
   std::uint64_t firmware_hash = 0;   // FNV-1a of the firmware's executable (the bench's own, in-process)
   std::string dbc, signal_map;       // the catalogue the run spoke, in words

@@ -100,6 +100,14 @@ std::string reportJson(const Scenario& s, const RunResult& r) {
   j["real_time_factor"] = realTimeFactor(r);
   j["lockstep_stops"] = r.stops;
   j["lockstep"] = {{"delivery", r.delivery}, {"time_marks", r.time_marks}};
+  const fwif::TransportStats& l = r.link_stats;
+  j["link"] = {{"url", r.link},
+               {"frames_sent", l.sent},
+               {"frames_received", l.received},
+               {"bytes_sent", l.bytes_sent},  // serial lines only (slcan, cobs)
+               {"bytes_received", l.bytes_received},
+               {"protocol_errors", l.protocol_errors},
+               {"send_failures", l.send_failures}};
   OrderedJson checks = OrderedJson::array(), metrics = OrderedJson::object();
   for (const CheckResult& c : r.checks) {
     checks.push_back(checkJson(c));

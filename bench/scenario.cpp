@@ -84,8 +84,12 @@ void Scenario::validate() const {
   v.check(duration > SimTime::zero(), "duration", "must be > 0");
   v.check(end_after_standby >= SimTime::zero(), "end_after_standby", "must be >= 0");
   v.check(loop.lockstep.step_timeout.count() > 0, "lockstep.step_timeout", "must be at least 1 ms");
-  v.check(firmware.link == "unix" || firmware.link.rfind("unix?", 0) == 0 || firmware.link.find("://") != std::string::npos,
-          "link", "expected 'unix', 'unix?spin_us=50' or a link URL such as socketcan://vcan0");
+  const std::string& link = firmware.link;
+  if (firmware.kind == FirmwareSpec::Kind::Qemu)
+    v.check(link.empty() || link == "cobs" || link == "slcan", "link", "a qemu firmware's USART speaks cobs (the default) or slcan");
+  else
+    v.check(link.empty() || link == "unix" || link.rfind("unix?", 0) == 0 || link.find("://") != std::string::npos, "link",
+            "expected 'unix', 'unix?spin_us=50' or a link URL such as socketcan://vcan0");
   checks.validate("checks");
   if (checks.get<SafetyCheckDef>().enabled)
     v.check(checks.get<SafetyCheckDef>().settle < end_after_standby, "checks.safety.settle",

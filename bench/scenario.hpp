@@ -20,10 +20,11 @@ struct FirmwareSpec {
   enum class Kind : std::uint8_t { Reference, Exec, Qemu };
   Kind kind = Kind::Reference;  // the in-process reference firmware (inproc://)
   std::string command;          // Exec: a command line; "{link}" becomes the link URL (else it is appended). Qemu: the ELF
-  std::string link = "unix";    // Exec: "unix" (a socket the bench creates) or a full link URL
+  std::string link;             // "": the kind's own. Exec: "unix" (a socket the bench creates, the default) or a
+                                // full link URL. Qemu: the USART's framing, "cobs" (the default) or "slcan"
 
   // "reference", "exec:PROGRAM ARGS…" (the link is a key of its own) or "qemu:ELF" (an STM32F4
-  // image under QEMU's netduinoplus2, SLCAN on its USART1): the reason the text is
+  // image under QEMU's netduinoplus2, frames on its USART1): the reason the text is
   // not one ("" when it is), and back.
   static std::string fromText(const std::string& text, FirmwareSpec& out);
   std::string toText() const;
@@ -54,7 +55,8 @@ struct Scenario {
     a.field("duration", duration, "", "simulated; the run also ends end_after_standby after Standby");
     a.field("end_after_standby", end_after_standby, "", "how long to watch a robot that reports Standby");
     a.field("firmware", firmware, "", "reference (in-process), exec:PROGRAM ARGS ({link}: the link's URL) or qemu:ELF (STM32F4 under QEMU)");
-    a.field("link", firmware.link, "", "exec only: unix, unix?spin_us=50 (both ends spin), socketcan://vcan0");
+    a.field("link", firmware.link, "",
+            "exec: unix (default), unix?spin_us=50 (both ends spin), socketcan://vcan0; qemu: the USART's framing, cobs (default) or slcan");
     a.section("catalogue", catalogue, "the firmware's messages: its DBC and signal map");
     a.section("lockstep", "the lockstep protocol", [&](auto& l) {
       l.field("step_timeout", loop.lockstep.step_timeout, "", "wall-clock wait for STEP_DONE before the verdict is hang");

@@ -39,7 +39,10 @@ add_custom_command(
 
 hil_add_module(firmware_iface
   SOURCES
+    byte_stream_transport.cpp
     catalogue.cpp
+    cobs_frames.cpp
+    cobs_transport.cpp
     inproc_transport.cpp
     kernel_frame.cpp
     link_url.cpp

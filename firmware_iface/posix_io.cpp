@@ -4,6 +4,8 @@
 #include <ctime>
 
 #include <poll.h>
+#include <sys/socket.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 namespace hil::fwif::posix {
@@ -32,6 +34,31 @@ std::int64_t realtimeNs() {
 void closeFd(int& fd) {
   if (fd >= 0) ::close(fd);
   fd = -1;
+}
+
+IoStatus writeAll(int fd, bool socket, std::string_view bytes, std::chrono::milliseconds timeout, int& last_errno) {
+  std::size_t done = 0;
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (done < bytes.size()) {
+    const ssize_t n = socket ? ::send(fd, bytes.data() + done, bytes.size() - done, MSG_NOSIGNAL)
+                             : ::write(fd, bytes.data() + done, bytes.size() - done);
+    if (n > 0) {
+      done += static_cast<std::size_t>(n);
+      continue;
+    }
+    if (n < 0 && errno != EAGAIN && errno != EINTR) {
+      last_errno = errno;
+      return errno == EIO ? IoStatus::Closed : IoStatus::Error;
+    }
+    const auto left = timeLeft(deadline);
+    if (left.count() <= 0 || waitFor(fd, true, left) == Wait::Timeout) return IoStatus::Timeout;
+  }
+  return IoStatus::Ok;
+}
+
+bool isSocket(int fd) {
+  struct stat st {};
+  return ::fstat(fd, &st) == 0 && S_ISSOCK(st.st_mode);
 }
 
 }  // namespace hil::fwif::posix

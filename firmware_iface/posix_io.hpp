@@ -3,6 +3,9 @@
 
 #include <chrono>
 #include <cstdint>
+#include <string_view>
+
+#include "firmware_iface/transport.hpp"
 
 namespace hil::fwif::posix {
 
@@ -16,6 +19,12 @@ inline std::chrono::microseconds timeLeft(std::chrono::steady_clock::time_point 
 // Waits until fd is readable (or writable), the peer hangs up, or the timeout passes.
 Wait waitFor(int fd, bool write, std::chrono::microseconds timeout);
 std::int64_t realtimeNs();
+// Writes all of `bytes` to a non-blocking fd within `timeout`: Ok, Timeout, Closed (EIO: the
+// pty's other side is gone) or Error, with errno in last_errno. A socket (QEMU's chardev) is
+// written with MSG_NOSIGNAL, so a peer that went away is an error, not a SIGPIPE.
+IoStatus writeAll(int fd, bool socket, std::string_view bytes, std::chrono::milliseconds timeout, int& last_errno);
+// Whether fd is a socket (else a tty or pipe, written with write()).
+bool isSocket(int fd);
 // Closes fd if it is open and marks it closed (-1).
 void closeFd(int& fd);
 

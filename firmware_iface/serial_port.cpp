@@ -31,15 +31,16 @@ static speed_t speedFor(long baud) {
   }
 }
 
-int openSerialPort(const std::string& path, long baud) {
+int openSerialPort(const std::string& path, long baud, const std::string& scheme) {
+  const std::string name = scheme + "://" + path;
   const speed_t speed = speedFor(baud);
-  if (speed == B0) throw ConfigError("link", "slcan://" + path + ": unsupported baud rate " + std::to_string(baud));
+  if (speed == B0) throw ConfigError("link", name + ": unsupported baud rate " + std::to_string(baud));
   const int fd = ::open(path.c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK | O_CLOEXEC);
-  if (fd < 0) throw TransportError("slcan://" + path + ": open: " + std::strerror(errno));
+  if (fd < 0) throw TransportError(name + ": open: " + std::strerror(errno));
   termios t{};
   if (!::isatty(fd) || ::tcgetattr(fd, &t) != 0) {
     ::close(fd);
-    throw TransportError("slcan://" + path + ": not a serial device or pty");
+    throw TransportError(name + ": not a serial device or pty");
   }
   ::cfmakeraw(&t);
   t.c_cflag |= CLOCAL | CREAD | CS8;
@@ -52,7 +53,7 @@ int openSerialPort(const std::string& path, long baud) {
   if (::tcsetattr(fd, TCSANOW, &t) != 0) {
     const int err = errno;
     ::close(fd);
-    throw TransportError("slcan://" + path + ": tcsetattr: " + std::strerror(err));
+    throw TransportError(name + ": tcsetattr: " + std::strerror(err));
   }
   ::tcflush(fd, TCIOFLUSH);
   return fd;

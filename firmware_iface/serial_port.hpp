@@ -6,7 +6,8 @@
 
 namespace hil::fwif {
 
-// Returns the open file descriptor; throws TransportError with the device and the reason.
-int openSerialPort(const std::string& path, long baud);
+// Returns the open file descriptor; throws TransportError with the device (as scheme://path)
+// and the reason.
+int openSerialPort(const std::string& path, long baud, const std::string& scheme);
 
 }  // namespace hil::fwif

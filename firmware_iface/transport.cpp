@@ -1,6 +1,7 @@
 #include "firmware_iface/transport.hpp"
 
 #include "common/error.hpp"
+#include "firmware_iface/cobs_transport.hpp"
 #include "firmware_iface/inproc_transport.hpp"
 #include "firmware_iface/link_url.hpp"
 #include "firmware_iface/slcan_transport.hpp"
@@ -20,13 +21,14 @@ std::unique_ptr<Transport> openTransport(std::string_view text, InprocHub* hub) 
   }
   if (url.scheme == "socketcan") return std::make_unique<SocketCanTransport>(url);
   if (url.scheme == "slcan") return std::make_unique<SlcanTransport>(url);
+  if (url.scheme == "cobs") return std::make_unique<CobsTransport>(url);
   if (url.scheme == "inproc") {
     url.allowOnly({});
     if (hub == nullptr) throw ConfigError("link", "'" + url.text + "': inproc links exist only inside a bench run");
     return hub->open(url.target);
   }
   throw ConfigError("link", "'" + url.text + "': unknown scheme '" + url.scheme +
-                                "' (expected unix, socketcan, slcan or inproc)");
+                                "' (expected unix, socketcan, slcan, cobs or inproc)");
 }
 
 }  // namespace hil::fwif

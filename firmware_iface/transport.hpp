@@ -2,7 +2,7 @@
 // The one small interface every link to a firmware implements: send a frame, receive one with a
 // wall-clock deadline, say what it is (its URL) and what it has counted. Run-time failures are
 // statuses, never exceptions; opening a link that cannot work throws TransportError (a bad URL
-// throws ConfigError). Back-ends: inproc://, unix://, socketcan://, slcan:// (openTransport).
+// throws ConfigError). Back-ends: inproc://, unix://, socketcan://, slcan://, cobs:// (openTransport).
 
 #include <chrono>
 #include <cstdint>
@@ -29,6 +29,8 @@ struct TransportStats {
   std::uint64_t protocol_errors = 0;  // garbage on the link: bad datagram sizes, malformed lines, bad lengths
   std::uint64_t error_frames = 0;     // CAN error frames reported by the controller (SocketCAN)
   std::uint64_t dropped = 0;          // frames the kernel dropped for a full receive queue (SO_RXQ_OVFL)
+  std::uint64_t bytes_sent = 0;       // bytes written to a serial line (slcan, cobs; 0 on other links)
+  std::uint64_t bytes_received = 0;   // bytes read from it
   int last_errno = 0;
 };
 
@@ -66,7 +68,7 @@ class TransportError : public std::runtime_error {
 class InprocHub;
 
 // Opens the client end of a link: "unix:///path" (connect), "socketcan://vcan0",
-// "slcan:///dev/ttyACM0?baud=921600" or "inproc://name" (through `hub`, see inproc_transport.hpp).
+// "slcan:///dev/ttyACM0?baud=921600", "cobs:///dev/ttyUSB0?baud=921600" or "inproc://name" (through `hub`, see inproc_transport.hpp).
 std::unique_ptr<Transport> openTransport(std::string_view url, InprocHub* hub = nullptr);
 
 }  // namespace hil::fwif

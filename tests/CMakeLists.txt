@@ -57,13 +57,17 @@ hil_add_test(hil_firmware_iface_tests
     firmware_iface/bench_views_test.cpp
     firmware_iface/bus_load_test.cpp
     firmware_iface/catalogue_test.cpp
+    firmware_iface/cobs_frames_test.cpp
     firmware_iface/dbc_corpus_test.cpp
     firmware_iface/dbc_parser_test.cpp
     firmware_iface/frame_log_test.cpp
     firmware_iface/lockstep_test.cpp
+    firmware_iface/serial_framings_test.cpp
     firmware_iface/signal_codec_test.cpp
     firmware_iface/slcan_test.cpp
     firmware_iface/transport_contract_test.cpp
+    # The STM32F4 firmware's own codecs (board-free), read against the bench's.
+    ${PROJECT_SOURCE_DIR}/firmware/targets/stm32f4/link_codecs.cpp
   DEPS hil::firmware_iface hil::firmware_core hil::firmware_link util
   LABELS firmware_iface)
 target_compile_definitions(hil_firmware_iface_tests PRIVATE HIL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -194,19 +198,30 @@ add_test(NAME Stm32f4SelfTestPassesUnderQemuTwiceWithTheSameFigures
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/firmware/stm32f4_self_test.sh ${PROJECT_BINARY_DIR}/stm32f4/hil_stm32f4_self_test.elf
           ${PROJECT_BINARY_DIR}/stm32f4/hil_stm32f4_fault_test.elf)
 set_tests_properties(Stm32f4SelfTestPassesUnderQemuTwiceWithTheSameFigures PROPERTIES LABELS "firmware;cross;qemu" SKIP_RETURN_CODE 77 TIMEOUT 150)
-# The STM32F4 firmware ELF driven by the bench under QEMU sends what the in-process one does.
-add_test(NAME QemuFirmwareSendsTheFramesOfTheInProcessFirmware
+# The STM32F4 firmware ELF driven by the bench under QEMU sends what the in-process one does,
+# in either framing of its USART; twice alike, its own cycle counts included.
+add_test(NAME QemuFirmwareSendsTheFramesOfTheInProcessFirmwareTwiceAlikeOverCobs
+  COMMAND env REPEAT=1 ${CMAKE_CURRENT_SOURCE_DIR}/firmware/qemu_smoke.sh $<TARGET_FILE:hilbench>
+          ${PROJECT_BINARY_DIR}/stm32f4/hil_stm32f4_firmware.elf ${PROJECT_SOURCE_DIR}/bench/scenarios/smoke.yaml cobs "5 s")
+add_test(NAME QemuFirmwareSendsTheFramesOfTheInProcessFirmwareOverSlcan
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/firmware/qemu_smoke.sh $<TARGET_FILE:hilbench>
-          ${PROJECT_BINARY_DIR}/stm32f4/hil_stm32f4_firmware.elf ${PROJECT_SOURCE_DIR}/bench/scenarios/smoke.yaml "5 s")
-set_tests_properties(QemuFirmwareSendsTheFramesOfTheInProcessFirmware PROPERTIES LABELS "bench;qemu" SKIP_RETURN_CODE 77 TIMEOUT 300)
-# The whole of paper_16_balls.yaml under QEMU (about 9 minutes): registered with
+          ${PROJECT_BINARY_DIR}/stm32f4/hil_stm32f4_firmware.elf ${PROJECT_SOURCE_DIR}/bench/scenarios/smoke.yaml slcan "5 s")
+set_tests_properties(QemuFirmwareSendsTheFramesOfTheInProcessFirmwareTwiceAlikeOverCobs
+                     QemuFirmwareSendsTheFramesOfTheInProcessFirmwareOverSlcan
+                     PROPERTIES LABELS "bench;qemu" SKIP_RETURN_CODE 77 TIMEOUT 300)
+# A guest fault ends the run as crash, with the fault registers in the reason.
+add_test(NAME QemuGuestFaultEndsTheRunAsCrashWithItsFaultRegisters
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/firmware/qemu_fault_run.sh $<TARGET_FILE:hilbench>
+          ${PROJECT_BINARY_DIR}/stm32f4/hil_stm32f4_fault_test.elf ${PROJECT_SOURCE_DIR}/bench/scenarios/smoke.yaml)
+set_tests_properties(QemuGuestFaultEndsTheRunAsCrashWithItsFaultRegisters PROPERTIES LABELS "bench;qemu" SKIP_RETURN_CODE 77 TIMEOUT 120)
+# The whole of paper_16_balls.yaml under QEMU (minutes): registered with
 # -DHIL_QEMU_LONG=ON, which .ci/run's last stage sets (label qemu_long).
 option(HIL_QEMU_LONG "Register the whole paper_16_balls.yaml run under QEMU as a ctest (label qemu_long)" OFF)
 if(HIL_QEMU_LONG)
-  add_test(NAME QemuFirmwareRunsPaper16BallsWithTheFramesOfTheInProcessFirmware
-    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/firmware/qemu_smoke.sh $<TARGET_FILE:hilbench>
-            ${PROJECT_BINARY_DIR}/stm32f4/hil_stm32f4_firmware.elf ${PROJECT_SOURCE_DIR}/bench/scenarios/paper_16_balls.yaml)
-  set_tests_properties(QemuFirmwareRunsPaper16BallsWithTheFramesOfTheInProcessFirmware PROPERTIES
+  add_test(NAME QemuFirmwarePassesPaper16BallsWithTheFramesOfTheInProcessFirmware
+    COMMAND env REQUIRE_PASS=1 ${CMAKE_CURRENT_SOURCE_DIR}/firmware/qemu_smoke.sh $<TARGET_FILE:hilbench>
+            ${PROJECT_BINARY_DIR}/stm32f4/hil_stm32f4_firmware.elf ${PROJECT_SOURCE_DIR}/bench/scenarios/paper_16_balls.yaml cobs)
+  set_tests_properties(QemuFirmwarePassesPaper16BallsWithTheFramesOfTheInProcessFirmware PROPERTIES
     LABELS "qemu_long" SKIP_RETURN_CODE 77 TIMEOUT 1500)
 endif()
 

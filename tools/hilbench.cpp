@@ -201,7 +201,7 @@ int main(int argc, char** argv) {
   r->add_option("--out", a.out, "directory for the reports (default out/NAME)");
   r->add_option("--seed", a.seed, "override the scenario's seed")->each([&](const std::string&) { a.seed_given = true; });
   r->add_option("--firmware", a.firmware, "reference, or exec:'PROGRAM ARGS' ({link} becomes the link URL)");
-  r->add_option("--link", a.link, "for exec firmware: unix (default) or socketcan://IFACE");
+  r->add_option("--link", a.link, "exec firmware: unix (default) or socketcan://IFACE; qemu: cobs (default) or slcan");
   r->add_option("--duration", a.duration, "override the simulated duration, e.g. '60 s'");
   r->add_option("--delivery", a.delivery, "override lockstep.delivery: declared, exact or latched (docs/lockstep.md)");
   r->add_flag("-q,--quiet", a.quiet, "no progress and no table; the exit status says it");

@@ -2,6 +2,8 @@
 // against their budgets.
 #include <cmath>
 #include <cstdio>
+#include <limits>
+#include <string>
 
 #include "bench/checks/loop_time_check.hpp"
 
@@ -12,7 +14,7 @@ namespace {
 
 class LoopTimeCheck final : public Check {
  public:
-  explicit LoopTimeCheck(const LoopTimeCheckDef& def) : def_(def) {
+  LoopTimeCheck(const LoopTimeCheckDef& def, int ceiling_us) : def_(def), ceiling_us_(ceiling_us) {
     r_.name = "loop_time";
     r_.budget = "LOOP_TIMING max <= " + std::to_string(def.max_us) + " us, overruns <= " + std::to_string(def.max_overruns);
   }
@@ -27,7 +29,7 @@ class LoopTimeCheck final : public Check {
       overruns_ = overruns;
       if (max_us > def_.max_us && !slow_flagged_) {
         slow_flagged_ = true;
-        fail(r_, o.t, "loop took " + std::to_string(max_us) + " us", d.frame);
+        fail(r_, o.t, "loop took " + atLeast(max_us) + " us", d.frame);
       }
       if (overruns > def_.max_overruns && !overrun_flagged_) {
         overrun_flagged_ = true;
@@ -41,7 +43,7 @@ class LoopTimeCheck final : public Check {
     char b[200];
     // Every loop at 0 us: the firmware's cycle counter is the bench's simulated time (lockstep),
     // where a loop takes no time at all; the budget says nothing about the real MCU then.
-    std::snprintf(b, sizeof b, "%d reports, max loop %d us, %d overruns%s", reports_, peak_, overruns_,
+    std::snprintf(b, sizeof b, "%d reports, max loop %s us, %d overruns%s", reports_, atLeast(peak_).c_str(), overruns_,
                   reports_ > 0 && peak_ == 0 ? " (not judged in lockstep: every loop took 0 us of simulated time)" : "");
     r_.summary = b;
     r_.metrics = {{"max_us", peak_}, {"overruns", overruns_}};
@@ -49,7 +51,11 @@ class LoopTimeCheck final : public Check {
   }
 
  private:
+  // A value at the signal's limit is a saturated one: the loop took at least that long.
+  std::string atLeast(int us) const { return (us >= ceiling_us_ ? ">=" : "") + std::to_string(us); }
+
   LoopTimeCheckDef def_;
+  int ceiling_us_;  // us, MaxLoopUs's largest value in the firmware's DBC
   CheckResult r_;
   int reports_ = 0, peak_ = 0, overruns_ = 0;
   bool slow_flagged_ = false, overrun_flagged_ = false;
@@ -62,8 +68,14 @@ void LoopTimeCheckDef::validate(const std::string& at) const {
   v.check(max_us > 0 && max_overruns >= 0, "max_us", "needs max_us > 0, max_overruns >= 0");
 }
 
-std::unique_ptr<Check> makeCheck(const LoopTimeCheckDef& def, const CheckContext&) {
-  return std::make_unique<LoopTimeCheck>(def);
+std::unique_ptr<Check> makeCheck(const LoopTimeCheckDef& def, const CheckContext& ctx) {
+  int ceiling_us = std::numeric_limits<int>::max();
+  const auto& signals = fwif::info(fwif::Group::LoopTiming).signals;
+  for (std::size_t slot = 0; slot < signals.size(); ++slot)
+    if (signals[slot].name == "loop.max_us")
+      if (const fwif::Signal* s = ctx.catalogue.signalOf(fwif::Group::LoopTiming, slot); s && s->maximum > 0)
+        ceiling_us = static_cast<int>(std::lround(s->maximum));
+  return std::make_unique<LoopTimeCheck>(def, ceiling_us);
 }
 
 }  // namespace hil::bench

@@ -69,6 +69,11 @@ struct MissionConfig {
   float explore_radius = 3.5f;     // m, scan points on a ring when no ball is known
   int explore_points = 4;
   GaParams ga;                     // the paper's GA (Table 5)
+  // GA generations per 5 ms control cycle. One generation for 16 balls costs ~107 000 cycles on
+  // the F407 (hil_stm32f4_self_test, docs/qemu.md): two keep a plan cycle near 1.4 ms, inside
+  // loop_time's 2 ms budget, and 500 generations take 250 cycles (1.25 s, standing; the paper's
+  // GA took 1.06 s on a PC).
+  int plan_generations_per_cycle = 2;
   std::uint32_t plan_seed = 1;
 };
 

@@ -10,7 +10,6 @@ namespace fw {
 namespace {
 
 constexpr std::uint64_t kVisibleUs = 150000;  // a sighting this recent steers directly
-constexpr int kGenerationsPerCycle = 25;      // 500 generations in 100 ms of cycles
 
 MissionOutputs stopped() { return {}; }
 
@@ -59,6 +58,7 @@ void Mission::enter(msg::State s, std::uint64_t now_us) {
   guidance_.retarget();
   if (s == msg::State::Scan) scan_turned_ = 0.0f;
   if (s == msg::State::Return) passing_ = false;
+  if (s == msg::State::Idle) planned_ahead_ = false;  // a stopped serve's plan is stale by the start
   if (s == msg::State::Serve) serving_balls_ = ballsStored() > 0 ? ballsStored() : c_.storage.track_capacity;
 }
 
@@ -100,7 +100,7 @@ MissionOutputs Mission::scan(const MissionInputs& in) {
 
 void Mission::afterScan(std::uint64_t now_us) {
   if (map_.confirmedCount() > 0) {
-    startPlan();
+    startPlan(capacityLeft());
     enter(msg::State::Plan, now_us);
   } else if (explore_next_ < c_.mission.explore_points) {
     exploring_ = true;
@@ -112,13 +112,13 @@ void Mission::afterScan(std::uint64_t now_us) {
   }
 }
 
-void Mission::startPlan() {
+void Mission::startPlan(int capacity) {
   plan_n_ = map_.confirmed(plan_points_, plan_ids_, kMaxBalls);
-  ga_.begin(plan_points_, plan_n_, capacityLeft(), c_.mission.ga, rng_);
+  ga_.begin(plan_points_, plan_n_, capacity, c_.mission.ga, rng_);
 }
 
 MissionOutputs Mission::plan(const MissionInputs& in) {
-  if (!ga_.advance(kGenerationsPerCycle)) return stopped();
+  if (!ga_.advance(c_.mission.plan_generations_per_cycle)) return stopped();
   const Route r = ga_.best();
   trip_n_ = r.trip_start[1] - r.trip_start[0];
   for (int k = 0; k < trip_n_; ++k) trip_ids_[k] = plan_ids_[r.order[r.trip_start[0] + k]];
@@ -184,7 +184,7 @@ MissionOutputs Mission::collect(const MissionInputs& in) {
 MissionOutputs Mission::explore(const MissionInputs& in) {
   const MissionConfig& m = c_.mission;
   if (map_.confirmedCount() > 0) {  // seen on the way
-    startPlan();
+    startPlan(capacityLeft());
     enter(msg::State::Plan, in.now_us);
     return stopped();
   }
@@ -208,6 +208,10 @@ MissionOutputs Mission::goHome(const MissionInputs& in) {
   if (!passing_ && d < 2.0f * m.arrive_tolerance) passing_ = true;
   if ((passing_ && d >= m.serve_offset) || timed_out) {  // a return that takes a minute serves where it is
     enter(msg::State::Serve, in.now_us);
+    // The next trip is planned while this one is served (seconds, standing), for the storage
+    // emptied: the robot need not stand again to plan once the track is empty.
+    planned_ahead_ = map_.confirmedCount() > 0;
+    if (planned_ahead_) startPlan(c_.storage.trip_capacity);
     return stopped();
   }
   if (passing_) return collecting({m.approach_speed, 0.0f});
@@ -217,6 +221,7 @@ MissionOutputs Mission::goHome(const MissionInputs& in) {
 MissionOutputs Mission::serve(const MissionInputs& in) {
   const MissionConfig& m = c_.mission;
   const std::uint64_t t = elapsedUs(in.now_us, entered_us_);
+  if (planned_ahead_) ga_.advance(m.plan_generations_per_cycle);
   MissionOutputs o;
   o.serve_wheel = o.turntable = true;
   o.feed = t >= m.spinup_us;
@@ -233,8 +238,11 @@ MissionOutputs Mission::serve(const MissionInputs& in) {
   if (timed_out) flags_ |= kFlagServeTimedOut;
   collected_in_trip_ = 0;
   ++trip_;
-  if (map_.confirmedCount() > 0) {
-    startPlan();
+  if (planned_ahead_) {
+    planned_ahead_ = false;
+    enter(msg::State::Plan, in.now_us);  // its last generations, if the serve was quicker than them
+  } else if (map_.confirmedCount() > 0) {
+    startPlan(capacityLeft());
     enter(msg::State::Plan, in.now_us);
   } else {
     enter(msg::State::Scan, in.now_us);  // look again before exploring or standing by

@@ -3,7 +3,8 @@
 // Boot (estimator calibrating) → Scan (turn in place, mapping balls) → Plan (the GA, a few
 // generations per cycle) → Collect (the trip's balls in order) → Return (to the clearing point,
 // when the trip is done or the start laser says full) → Serve (serve wheel, then feed rod,
-// until the end laser says empty) → Plan the next trip while balls are known, else explore scan
+// until the end laser says empty; the next trip's GA runs meanwhile) → Plan the next trip (what
+// the serve left of it) while balls are known, else explore scan
 // points on a ring → Standby when none remain. A Stop command parks the robot (Idle) until
 // Start. Served balls land serve_offset behind the robot, so Return drives through the clearing
 // point and stops serve_offset beyond it: the landing point is the clearing point.
@@ -72,7 +73,7 @@ class Mission {
   MissionOutputs serve(const MissionInputs& in);
   MissionOutputs explore(const MissionInputs& in);
   void afterScan(std::uint64_t now_us);
-  void startPlan();
+  void startPlan(int capacity);
   bool nextTarget(std::uint64_t now_us);
   int capacityLeft() const;
   void settleCount(std::uint64_t now_us);
@@ -110,6 +111,7 @@ class Mission {
   // Explore: the next scan point on the ring.
   int explore_next_ = 0;
   bool exploring_ = false;
+  bool planned_ahead_ = false;  // the next trip's GA started with the serve (runs while it serves)
 };
 
 }  // namespace fw

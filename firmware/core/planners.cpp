@@ -108,21 +108,48 @@ Route planRandomGroups(const Point* balls, int n, int capacity, GroupOrder how, 
   return r;
 }
 
-void splitIntoTrips(const Point* balls, const std::uint8_t* order, int n, int capacity, Route& r) {
-  // best[i]: shortest way to serve order[0..i) in whole trips; cut[i]: where its last trip starts.
-  float best[kMaxBalls + 1];
-  std::uint8_t cut[kMaxBalls + 1] = {};
+namespace {
+
+// The optimal split's dynamic programme over any distance source: between(a, b) for balls a, b,
+// home(a) from ball a to the origin. best[i]: the shortest way to serve order[0..i) in whole
+// trips; cut[i]: where its last trip starts (not kept when cut is null). Returns best[n]. With P[j] the length of the legs
+// up to order[j], a trip over order[i..j] costs back[i] + P[j] − P[i] + back[j], so each
+// candidate is one sum of a term of its start and a term of its end: on the Cortex-M4F a
+// generation of the GA spends most of its time here.
+template <typename Between, typename Home>
+float splitCost(const std::uint8_t* order, int n, int capacity, std::uint8_t* cut, Between between, Home home) {
+  float start[kMaxBalls], end[kMaxBalls], best[kMaxBalls + 1];  // m
+  float legs = 0.0f;  // P[j]
+  for (int j = 0; j < n; ++j) {
+    if (j > 0) legs += between(order[j - 1], order[j]);
+    const float back = home(order[j]);
+    start[j] = back - legs;  // best[j] is added once it is known
+    end[j] = legs + back;
+  }
   best[0] = 0.0f;
   for (int i = 1; i <= n; ++i) best[i] = kInf;
-  const Point origin{};
   for (int i = 0; i < n; ++i) {
-    float path = 0.0f;
-    for (int j = i; j < n && j - i < capacity; ++j) {
-      path += j == i ? distance(origin, balls[order[j]]) : distance(balls[order[j - 1]], balls[order[j]]);
-      const float total = best[i] + path + distance(balls[order[j]], origin);
-      if (total < best[j + 1]) best[j + 1] = total, cut[j + 1] = static_cast<std::uint8_t>(i);
+    const float from = best[i] + start[i];
+    const int last = i + capacity < n ? i + capacity : n;
+    for (int j = i; j < last; ++j) {
+      const float total = from + end[j];
+      if (total < best[j + 1]) {
+        best[j + 1] = total;
+        if (cut != nullptr) cut[j + 1] = static_cast<std::uint8_t>(i);
+      }
     }
   }
+  return best[n];
+}
+
+}  // namespace
+
+void splitIntoTrips(const Point* balls, const std::uint8_t* order, int n, int capacity, Route& r) {
+  std::uint8_t cut[kMaxBalls + 1] = {};
+  const Point origin{};
+  r.length = splitCost(
+      order, n, capacity, cut, [&](int a, int b) { return distance(balls[a], balls[b]); },
+      [&](int a) { return distance(origin, balls[a]); });
   r.balls = n;
   std::memcpy(r.order, order, static_cast<std::size_t>(n));
   int ends[kMaxBalls + 1], trips = 0;
@@ -130,15 +157,25 @@ void splitIntoTrips(const Point* balls, const std::uint8_t* order, int n, int ca
   r.trips = trips;
   r.trip_start[0] = 0;
   for (int k = 0; k < trips; ++k) r.trip_start[k + 1] = static_cast<std::uint8_t>(ends[trips - 1 - k]);
-  r.length = best[n];
 }
 
 namespace {
 
-float fitnessOf(const Point* balls, const std::uint8_t* genes, int n, int capacity) {
-  Route r;
-  splitIntoTrips(balls, genes, n, capacity, r);
-  return r.length;
+// A chromosome's route length from the distances begin() tabulated: the values distance() gives,
+// so the GA chooses what it would with them computed each time, at a fraction of the cost (on the
+// Cortex-M4F one hypotf is ~200 cycles, a generation for 16 balls 256 of them per individual).
+float fitnessOf(const GaScratch& s, const std::uint8_t* genes, int n, int capacity) {
+  return splitCost(
+      genes, n, capacity, nullptr, [&](int a, int b) { return s.between[a][b]; }, [&](int a) { return s.home[a]; });
+}
+
+void tabulateDistances(GaScratch& s, int n) {
+  const Point origin{};
+  for (int a = 0; a < n; ++a) {
+    s.home[a] = distance(origin, s.balls[a]);
+    s.between[a][a] = 0.0f;
+    for (int b = a + 1; b < n; ++b) s.between[a][b] = s.between[b][a] = distance(s.balls[a], s.balls[b]);
+  }
 }
 
 int tournament(const GaScratch& s, int population, int size, Rng& rng) {
@@ -184,10 +221,11 @@ void GaRun::begin(const Point* balls, int n, int capacity, const GaParams& p, Rn
   gen_ = 0;
   cur_ = 0;
   std::memcpy(s_.balls, balls, static_cast<std::size_t>(n) * sizeof(Point));
+  tabulateDistances(s_, n);
   for (int k = 0; k < pop_; ++k) {
     for (int i = 0; i < n; ++i) s_.genes[cur_][k][i] = static_cast<std::uint8_t>(i);
     shuffle(s_.genes[cur_][k], n, rng);
-    s_.fitness[k] = fitnessOf(s_.balls, s_.genes[cur_][k], n, capacity);
+    s_.fitness[k] = fitnessOf(s_, s_.genes[cur_][k], n, capacity);
   }
 }
 
@@ -195,7 +233,10 @@ void GaRun::generation() {
   const GaParams& p = params_;
   Rng& rng = *rng_;
   const int n = n_;
-  // Elitism: the best `elitism` individuals go on unchanged.
+  // Elitism: the best `elitism` individuals go on unchanged. A child copied unchanged (an elite,
+  // or neither crossed nor mutated) keeps its parent's fitness: about one in five children,
+  // evaluated again only to get the same number. inherited[k] < 0: to evaluate.
+  float inherited[kMaxPopulation];
   bool kept[kMaxPopulation] = {};
   int next = 0;
   for (; next < p.elitism && next < pop_; ++next) {
@@ -203,26 +244,32 @@ void GaRun::generation() {
     for (int k = 0; k < pop_; ++k)
       if (!kept[k] && (best < 0 || s_.fitness[k] < s_.fitness[best])) best = k;
     kept[best] = true;
+    inherited[next] = s_.fitness[best];
     std::memcpy(s_.genes[1 - cur_][next], s_.genes[cur_][best], static_cast<std::size_t>(n));
   }
   for (; next < pop_; ++next) {
-    const std::uint8_t* a = s_.genes[cur_][tournament(s_, pop_, p.tournament, rng)];
+    const int ia = tournament(s_, pop_, p.tournament, rng);
+    const std::uint8_t* a = s_.genes[cur_][ia];
     const std::uint8_t* b = s_.genes[cur_][tournament(s_, pop_, p.tournament, rng)];
     std::uint8_t* child = s_.genes[1 - cur_][next];
     int lo = static_cast<int>(rng.below(static_cast<std::uint32_t>(n)));
     int hi = static_cast<int>(rng.below(static_cast<std::uint32_t>(n)));
     if (lo > hi) std::swap(lo, hi);
-    if (rng.uniform() < p.crossover_rate) pmx(a, b, n, lo, hi, child);
+    const bool crossed = rng.uniform() < p.crossover_rate;
+    if (crossed) pmx(a, b, n, lo, hi, child);
     else std::memcpy(child, a, static_cast<std::size_t>(n));
-    if (rng.uniform() < p.mutation_rate) {
+    const bool mutated = rng.uniform() < p.mutation_rate;
+    if (mutated) {
       int i = static_cast<int>(rng.below(static_cast<std::uint32_t>(n)));
       int j = static_cast<int>(rng.below(static_cast<std::uint32_t>(n)));
       if (i > j) std::swap(i, j);
       invert(child, i, j);
     }
+    inherited[next] = crossed || mutated ? -1.0f : s_.fitness[ia];
   }
   cur_ = 1 - cur_;
-  for (int k = 0; k < pop_; ++k) s_.fitness[k] = fitnessOf(s_.balls, s_.genes[cur_][k], n, capacity_);
+  for (int k = 0; k < pop_; ++k)
+    s_.fitness[k] = inherited[k] >= 0.0f ? inherited[k] : fitnessOf(s_, s_.genes[cur_][k], n, capacity_);
 }
 
 bool GaRun::advance(int generations) {

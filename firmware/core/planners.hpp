@@ -45,11 +45,13 @@ struct GaParams {
   int elitism = 1;
   int tournament = 4;
 };
-inline constexpr int kMaxPopulation = 128;
+inline constexpr int kMaxPopulation = 64;  // the paper uses 43
 struct GaScratch {
   Point balls[kMaxBalls];                            // the field being planned (a copy)
   std::uint8_t genes[2][kMaxPopulation][kMaxBalls];  // current and next generation
   float fitness[kMaxPopulation];
+  float between[kMaxBalls][kMaxBalls];               // m, distance(balls[a], balls[b])
+  float home[kMaxBalls];                             // m, distance(origin, balls[a])
 };
 Route planGa(const Point* balls, int n, int capacity, const GaParams& params, Rng& rng, GaScratch& scratch);
 

@@ -185,6 +185,16 @@ TEST(Checks, LoopTimeFailsASlowLoopAndOverruns) {
   EXPECT_TRUE(mentions(r, "2 overruns"));
 }
 
+TEST(Checks, LoopTimeReportsAMaximumAtTheSignalsLimitAsAtLeastThat) {
+  Feed f;
+  auto c = makeCheck(LoopTimeCheckDef{}, f.context());
+  f.add(Group::LoopTiming, {65535, 65535, 60, 10});  // robot.dbc's MaxLoopUs is 16 bits: saturated
+  f.at(*c, SimTime::s(1));
+  const CheckResult r = c->finish(SimTime::s(1), false);
+  EXPECT_TRUE(mentions(r, "loop took >=65535 us"));
+  EXPECT_NE(r.summary.find("max loop >=65535 us"), std::string::npos) << r.summary;
+}
+
 TEST(Checks, MissionMeasuresTheRouteInCollectionOrderAndTheTimeLimit) {
   Feed f;
   MissionCheckDef def;

@@ -76,6 +76,11 @@ struct Rig {
   }
 };
 
+// How long the GA plans: its generations, a few per 5 ms cycle, and one cycle's slack.
+double planSeconds(const RobotConfig& c) {
+  return (c.mission.ga.generations / c.mission.plan_generations_per_cycle + 1) * 0.005;
+}
+
 RobotConfig noExploring() {
   RobotConfig c;
   c.mission.explore_points = 0;
@@ -87,7 +92,7 @@ TEST(Mission, ScansPlansAndCollectsTheKnownBalls) {
   rig.addBalls({{1.0f, 1.5f}, {-1.0f, 2.0f}, {0.5f, -1.5f}});
   ASSERT_TRUE(rig.runUntil(msg::State::Scan, 0.1));
   ASSERT_TRUE(rig.runUntil(msg::State::Plan, 10.0));
-  ASSERT_TRUE(rig.runUntil(msg::State::Collect, 1.0));
+  ASSERT_TRUE(rig.runUntil(msg::State::Collect, planSeconds(rig.c)));
   EXPECT_GT(rig.mission->plannedTripLength(), 0.0f);
   ASSERT_TRUE(rig.runUntil(msg::State::Return, 60.0));
   EXPECT_EQ(rig.map.collected(), 3);
@@ -129,7 +134,7 @@ TEST(Mission, ServesExactlyWhenFullAndOnlyAtTheClearingPoint) {
   EXPECT_TRUE(fed);
   EXPECT_EQ(rig.in_track, 0);
   EXPECT_EQ(rig.mission->trip(), 1);
-  ASSERT_TRUE(rig.runUntil(msg::State::Collect, 1.0)) << static_cast<int>(rig.mission->state());
+  ASSERT_TRUE(rig.runUntil(msg::State::Collect, planSeconds(rig.c))) << static_cast<int>(rig.mission->state());
   ASSERT_TRUE(rig.runUntil(msg::State::Serve, 120.0));
   ASSERT_TRUE(rig.runUntil(msg::State::Standby, 60.0))
       << static_cast<int>(rig.mission->state()) << " collected " << rig.map.collected() << " in track " << rig.in_track;

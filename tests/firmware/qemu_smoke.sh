@@ -1,27 +1,38 @@
 #!/usr/bin/env bash
-# The STM32F4 firmware ELF under QEMU, driven by the bench: `hilbench run --firmware qemu:ELF`,
-# SLCAN on the emulated USART1, against the in-process reference firmware on the same scenario.
-# Its frames.log less LOOP_TIMING (the firmware's own cycle counts on the emulated core) must be
+# The STM32F4 firmware ELF under QEMU, driven by the bench: `hilbench run --firmware qemu:ELF
+# --link LINK`, frames on the emulated USART1 in the LINK framing (cobs or slcan,
+# docs/link_framing.md), against the in-process reference firmware on the same scenario. Its
+# frames.log less LOOP_TIMING (the firmware's own cycle counts on the emulated core) must be
 # byte-identical to the in-process one's: the same core, built for the Cortex-M4F with newlib's
-# libm, decides the same. Every check but loop_time must agree; loop_time must report real
-# (non-zero) loop times. Exit 77 (skip) without QEMU or the ELF.
-# usage: qemu_smoke.sh HILBENCH FIRMWARE_ELF SCENARIO [DURATION, e.g. "5 s"]
+# libm, decides the same. Every check must agree with the in-process run's but loop_time, which
+# must judge real (non-zero) loop times and pass. With REPEAT=1 QEMU runs twice and the two
+# frames.log must be byte-identical, LOOP_TIMING included (-icount: the cycle counts repeat).
+# With REQUIRE_PASS=1 the QEMU run's verdict must be pass.
+# Exit 77 (skip) without QEMU or the ELF.
+# usage: [REPEAT=1] [REQUIRE_PASS=1] qemu_smoke.sh HILBENCH FIRMWARE_ELF SCENARIO LINK [DURATION, e.g. "5 s"]
 set -u
-bench=${1:?usage: qemu_smoke.sh HILBENCH FIRMWARE_ELF SCENARIO [DURATION]}
-elf=${2:?usage: qemu_smoke.sh HILBENCH FIRMWARE_ELF SCENARIO [DURATION]}
-scenario=${3:?usage: qemu_smoke.sh HILBENCH FIRMWARE_ELF SCENARIO [DURATION]}
+usage="usage: qemu_smoke.sh HILBENCH FIRMWARE_ELF SCENARIO LINK [DURATION]"
+bench=${1:?$usage}
+elf=${2:?$usage}
+scenario=${3:?$usage}
+link=${4:?$usage}
 duration=()
-[ $# -ge 4 ] && duration=(--duration "$4")
+[ $# -ge 5 ] && duration=(--duration "$5")
 command -v qemu-system-arm >/dev/null 2>&1 || { echo "SKIP: qemu-system-arm not found (scripts/setup.sh installs it)"; exit 77; }
 [ -f "$elf" ] || { echo "SKIP: $elf not built (arm-none-eabi-g++ missing when the build was configured)"; exit 77; }
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 "$bench" run "$scenario" "${duration[@]}" --quiet --out "$work/inproc"
 start=$(date +%s.%N)
-"$bench" run "$scenario" "${duration[@]}" --quiet --out "$work/qemu" --firmware "qemu:$elf"
+"$bench" run "$scenario" "${duration[@]}" --quiet --out "$work/qemu" --firmware "qemu:$elf" --link "$link"
 end=$(date +%s.%N)
+if [ "${REPEAT:-0}" = 1 ]; then
+  "$bench" run "$scenario" "${duration[@]}" --quiet --out "$work/again" --firmware "qemu:$elf" --link "$link"
+  cmp "$work/qemu/frames.log" "$work/again/frames.log" || { echo "FAIL: a second QEMU run logged other frames"; exit 1; }
+  echo "a second QEMU run: frames.log byte-identical, LOOP_TIMING included"
+fi
 python3 - "$work" "$start" "$end" <<'PY'
-import json, sys
+import json, os, sys
 work = sys.argv[1]
 wall = float(sys.argv[3]) - float(sys.argv[2])
 ref, r = (json.load(open(f"{work}/{run}/report.json")) for run in ("inproc", "qemu"))
@@ -39,7 +50,13 @@ verdicts = lambda rep: {c["name"]: c["passed"] for c in rep["checks"] if c["name
 assert verdicts(r) == verdicts(ref), f"checks differ: QEMU {verdicts(r)}, in-process {verdicts(ref)}"
 loop = next(c for c in r["checks"] if c["name"] == "loop_time")
 assert r["metrics"]["loop_time.max_us"] > 0, f"loop_time judged nothing: {loop['summary']}"
+assert loop["passed"], f"loop_time failed under QEMU: {loop['summary']}"
+if os.environ.get("REQUIRE_PASS") == "1":
+    assert r["verdict"] == "pass", f"verdict {r['verdict']}: {r['reason']}"
+assert r["link"]["protocol_errors"] == 0, f"protocol errors on the USART: {r['link']}"
 print(f"QEMU: {r['sim_time_s']:.1f} s of {r['scenario']['name']} in {wall:.1f} s wall ({r['sim_time_s'] / wall:.2f}x), "
-      f"{r['lockstep_stops']} stops, {r['lockstep']['delivery']}; {len(b)} frames identical to the in-process run's "
+      f"{r['lockstep_stops']} stops, {r['lockstep']['delivery']}, {r['link']['url'].split(':')[0]}: "
+      f"{r['link']['bytes_sent'] / r['sim_time_s'] / 1000:.1f} KB sent, {r['link']['bytes_received'] / r['sim_time_s'] / 1000:.1f} KB "
+      f"received per simulated s; verdict {r['verdict']}; {len(b)} frames identical to the in-process run's "
       f"less LOOP_TIMING; every other check agrees; loop_time {'ok' if loop['passed'] else 'FAIL'}: {loop['summary']}")
 PY

@@ -19,6 +19,7 @@
 
 #include <gtest/gtest.h>
 
+#include "firmware_iface/cobs_transport.hpp"
 #include "firmware_iface/inproc_transport.hpp"
 #include "firmware_iface/link_url.hpp"
 #include "firmware_iface/slcan_transport.hpp"
@@ -87,6 +88,25 @@ LinkPair makeSlcan() {
   return p;
 }
 
+LinkPair makeCobs() {
+  int master = -1, slave = -1;
+  char name[128];
+  if (::openpty(&master, &slave, name, nullptr, nullptr) != 0) throw std::runtime_error("openpty failed");
+  LinkPair p;
+  p.a = std::make_unique<CobsTransport>(LinkUrl::parse(std::string("cobs://") + name + "?baud=921600"));
+  ::close(slave);  // the host end reopened it by path, through termios
+  p.b = std::make_unique<CobsTransport>(master, "cobs://ptmx");
+  const std::string path = name;
+  p.inject_garbage = [path] {
+    const int fd = ::open(path.c_str(), O_WRONLY | O_NOCTTY);
+    // A packet too short for a CRC, and one whose CRC is wrong (COBS-encoded, each ended by 0).
+    const char junk[] = "\x03\x11\x22\x00\x05\x01\x02\x03\x04\x00";
+    if (fd >= 0) (void)!::write(fd, junk, sizeof junk - 1), ::close(fd);
+  };
+  p.garbage_items = 2;
+  return p;
+}
+
 LinkPair makeSocketCan() {
   LinkPair p;
   p.a = std::make_unique<SocketCanTransport>(LinkUrl::parse("socketcan://vcan0?fd=1"));
@@ -124,7 +144,7 @@ class TransportContract : public ::testing::TestWithParam<std::string> {
       }
       return;
     }
-    link_ = kind == "inproc" ? makeInproc() : kind == "unix" ? makeUnix() : makeSlcan();
+    link_ = kind == "inproc" ? makeInproc() : kind == "unix" ? makeUnix() : kind == "cobs" ? makeCobs() : makeSlcan();
   }
   LinkPair link_;
 };
@@ -260,7 +280,7 @@ TEST(UnixTransport, ConnectGivesUpWhenTheBenchNeverAccepts) {
   EXPECT_LT(std::chrono::steady_clock::now() - t0, 10s);
 }
 
-INSTANTIATE_TEST_SUITE_P(Backends, TransportContract, ::testing::Values("inproc", "unix", "slcan", "socketcan"),
+INSTANTIATE_TEST_SUITE_P(Backends, TransportContract, ::testing::Values("inproc", "unix", "slcan", "cobs", "socketcan"),
                          [](const auto& param_info) { return param_info.param; });
 
 }  // namespace

@@ -23,7 +23,7 @@ add_library(fw_core STATIC
   ${core}/nn_pid.cpp ${core}/planners.cpp ${core}/pose_estimator.cpp ${core}/route.cpp
   ${core}/run_loops.cpp ${core}/stereo_locator.cpp ${core}/track_monitor.cpp
   ${HIL_GENERATED_DIR}/firmware/core/robot_messages.cpp)
-add_library(board STATIC board.cpp semihosting.cpp slcan_hal.cpp startup.cpp usart.cpp)
+add_library(board STATIC board.cpp link_codecs.cpp semihosting.cpp startup.cpp usart.cpp usart_link_hal.cpp)
 foreach(t fw_core board)
   target_include_directories(${t} PUBLIC ${HIL_SOURCE_DIR} ${HIL_GENERATED_DIR})
   target_compile_options(${t} PRIVATE -O2 -ffp-contract=off -ffunction-sections -fdata-sections
@@ -32,8 +32,8 @@ endforeach()
 
 set(ld ${CMAKE_CURRENT_SOURCE_DIR}/stm32f407.ld)
 # An ELF for QEMU's netduinoplus2, with its .bin and a size report (text = flash, data + bss = RAM).
-function(hil_stm32f4_elf name source)
-  add_executable(${name}.elf ${source})
+function(hil_stm32f4_elf name)
+  add_executable(${name}.elf ${ARGN})
   target_link_libraries(${name}.elf PRIVATE fw_core board m)
   target_link_options(${name}.elf PRIVATE -T${ld} -nostartfiles -Wl,-Map=${name}.map)
   set_target_properties(${name}.elf PROPERTIES LINK_DEPENDS ${ld})
@@ -46,6 +46,6 @@ endfunction()
 # The reference firmware, its link SLCAN on USART1 (firmware_main.cpp).
 hil_stm32f4_elf(hil_stm32f4_firmware firmware_main.cpp)
 # The core on the real ISA, exiting QEMU with its verdict (self_test.cpp).
-hil_stm32f4_elf(hil_stm32f4_self_test self_test.cpp)
+hil_stm32f4_elf(hil_stm32f4_self_test self_test.cpp kernel_timing.cpp)
 # Built to fault: the fault handler's report and exit status (fault_test.cpp).
 hil_stm32f4_elf(hil_stm32f4_fault_test fault_test.cpp)

@@ -1,4 +1,4 @@
-// hil_stm32f4_firmware.elf: the reference firmware on the STM32F407, its link SLCAN on USART1,
+// hil_stm32f4_firmware.elf: the reference firmware on the STM32F407, its link on USART1 (SLCAN or binary),
 // driven in lockstep by the bench (`hilbench run --firmware qemu:build/stm32f4/hil_stm32f4_firmware.elf`).
 // The core lives in static storage; a BENCH_CONTROL Reset constructs it afresh there, as a
 // reset would leave a microcontroller's RAM, and its lockstep loop declares its delivery again.
@@ -8,12 +8,12 @@
 #include "firmware/core/firmware.hpp"
 #include "firmware/core/run_loops.hpp"
 #include "firmware/targets/stm32f4/board.hpp"
-#include "firmware/targets/stm32f4/slcan_hal.hpp"
+#include "firmware/targets/stm32f4/usart_link_hal.hpp"
 #include "firmware/targets/stm32f4/usart.hpp"
 
 namespace {
 
-stm32::SlcanHal g_hal;
+stm32::UsartLinkHal g_hal;  // SLCAN or binary, as the bench speaks
 const fw::RobotConfig g_config{};
 alignas(fw::Firmware) unsigned char g_core[sizeof(fw::Firmware)];  // ~24 KB, constructed in place
 

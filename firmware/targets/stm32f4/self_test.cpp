@@ -14,6 +14,7 @@
 #include "firmware/core/lockstep.hpp"
 #include "firmware/core/run_loops.hpp"
 #include "firmware/targets/stm32f4/board.hpp"
+#include "firmware/targets/stm32f4/kernel_timing.hpp"
 #include "firmware/targets/stm32f4/semihosting.hpp"
 
 namespace {
@@ -157,6 +158,10 @@ int main() {
   stm32::hostWrite(stm32::cycleSource() == stm32::CycleSource::Dwt ? " (DWT_CYCCNT)\n" : " (SysTick: no DWT cycle counter here)\n");
   line("  stack high-water mark: ", stm32::stackHighWater(), " bytes\n");
   line("  fw::Firmware: ", sizeof(fw::Firmware), " bytes\n");
+  const stm32::KernelTimings k = stm32::measureKernels();  // the paper's Table 7
+  line("  network evaluation: ", k.network, " cycles\n");
+  line("  Kalman step (one axis): ", k.kalman, " cycles\n");
+  line("  GA generation (16 balls): ", k.ga_generation, " cycles\n");
   stm32::hostWrite(ok ? "self-test passed\n" : "self-test FAILED\n");
   return ok ? 0 : 1;
 }

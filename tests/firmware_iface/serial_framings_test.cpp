@@ -1,0 +1,130 @@
+// The bench's serial framings (firmware_iface: slcan.cpp, cobs_frames.cpp) and the STM32F4
+// firmware's (firmware/targets/stm32f4/link_codecs.cpp) are written apart against
+// docs/link_framing.md; here each reads what the other writes, byte for byte as a USART would
+// deliver it, and both meet the document's vectors.
+
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "firmware/targets/stm32f4/link_codecs.hpp"
+#include "firmware_iface/cobs_frames.hpp"
+#include "firmware_iface/slcan.hpp"
+
+namespace hil::fwif {
+namespace {
+
+std::vector<CanFrame> classicFrames() {
+  std::vector<CanFrame> frames;
+  for (int i = 0; i < 30; ++i) {
+    CanFrame f;
+    f.extended = i % 4 == 3;
+    f.id = f.extended ? 0x18DAF100u + static_cast<std::uint32_t>(i) : static_cast<std::uint32_t>(0x010 + i * 61 % 0x7F0);
+    f.len = static_cast<std::uint8_t>(i % 9);
+    for (int k = 0; k < f.len; ++k) f.data[k] = static_cast<std::uint8_t>(i % 3 == 0 ? 0 : k * 31 + i);  // zeros too
+    frames.push_back(f);
+  }
+  return frames;
+}
+
+fw::Frame toFirmware(const CanFrame& f) {
+  fw::Frame out;
+  out.id = f.id;
+  out.extended = f.extended;
+  out.len = f.len;
+  for (int k = 0; k < f.len; ++k) out.data[k] = f.data[k];
+  return out;
+}
+
+void expectSame(const fw::Frame& a, const CanFrame& b) {
+  EXPECT_EQ(a.id, b.id);
+  EXPECT_EQ(a.extended, b.extended);
+  ASSERT_EQ(a.len, b.len);
+  for (int k = 0; k < a.len; ++k) EXPECT_EQ(a.data[k], b.data[k]);
+}
+
+TEST(SerialFramings, TheFirmwareReadsTheBenchsBinaryPacketsOneByteAtATime) {
+  const auto frames = classicFrames();
+  std::string wire(1, '\0');  // the stream's opening delimiter
+  encodeCobsPackets(frames, wire);
+  stm32::CobsDecoder decoder;
+  std::vector<fw::Frame> got;
+  for (char c : wire) {
+    if (!decoder.push(static_cast<std::uint8_t>(c))) continue;
+    for (fw::Frame f; decoder.next(f);) got.push_back(f);
+  }
+  EXPECT_EQ(decoder.badPackets(), 0u);
+  ASSERT_EQ(got.size(), frames.size());
+  for (std::size_t i = 0; i < frames.size(); ++i) expectSame(got[i], frames[i]);
+}
+
+TEST(SerialFramings, TheBenchReadsTheFirmwaresBinaryFrames) {
+  const auto frames = classicFrames();
+  std::string wire;
+  for (const CanFrame& f : frames) {
+    std::uint8_t bytes[stm32::kCobsMaxFrame];
+    const int n = stm32::encodeCobs(toFirmware(f), bytes);
+    ASSERT_LE(n, stm32::kCobsMaxFrame);
+    wire.append(reinterpret_cast<const char*>(bytes), static_cast<std::size_t>(n));
+  }
+  CobsReader reader;
+  std::vector<CanFrame> got;
+  EXPECT_EQ(reader.feed(wire, got).bad_packets, 0u);
+  EXPECT_EQ(got, frames);
+}
+
+TEST(SerialFramings, BothMeetTheDocumentsVector) {
+  fw::Frame f;
+  f.id = 0x123;
+  f.len = 3;
+  f.data[0] = 0xDE, f.data[1] = 0xAD, f.data[2] = 0x01;
+  std::uint8_t bytes[stm32::kCobsMaxFrame];
+  const int n = stm32::encodeCobs(f, bytes);
+  const std::vector<std::uint8_t> expected{0x08, 0x23, 0x19, 0xDE, 0xAD, 0x01, 0x1A, 0x2C, 0x00};
+  EXPECT_EQ(std::vector<std::uint8_t>(bytes, bytes + n), expected);
+  const std::uint8_t check[] = {'1', '2', '3', '4', '5', '6', '7', '8', '9'};
+  EXPECT_EQ(stm32::crc16Ccitt(check, 9), 0x29B1);
+}
+
+TEST(SerialFramings, TheFirmwareDropsACorruptPacketWholeAndSkipsFramesItCannotHold) {
+  CanFrame remote;
+  remote.rtr = true;
+  remote.id = 0x321;
+  remote.len = 4;
+  std::vector<CanFrame> frames = classicFrames();
+  frames.resize(3);
+  frames.insert(frames.begin() + 1, remote);
+  std::string good, bad;
+  encodeCobsPackets(frames, good);
+  encodeCobsPackets(std::vector<CanFrame>(frames.begin(), frames.begin() + 1), bad);
+  bad[2] = static_cast<char>(bad[2] ^ 0x04);
+  stm32::CobsDecoder decoder;
+  std::vector<fw::Frame> got;
+  for (char c : bad + good) {
+    if (!decoder.push(static_cast<std::uint8_t>(c))) continue;
+    for (fw::Frame f; decoder.next(f);) got.push_back(f);
+  }
+  EXPECT_EQ(decoder.badPackets(), 1u);
+  EXPECT_EQ(decoder.unsupported(), 1u);  // the remote request: fw::Frame is a classic data frame
+  ASSERT_EQ(got.size(), 3u);
+  expectSame(got[0], frames[0]);
+  expectSame(got[1], frames[2]);
+}
+
+TEST(SerialFramings, SlcanLinesReadEachWay) {
+  for (const CanFrame& f : classicFrames()) {
+    const std::string line = encodeSlcan(f);
+    stm32::SlcanDecoder decoder;
+    fw::Frame got;
+    stm32::SlcanDecoder::Got kind = stm32::SlcanDecoder::Got::Nothing;
+    for (char c : line) kind = decoder.push(static_cast<std::uint8_t>(c), got);
+    ASSERT_EQ(kind, stm32::SlcanDecoder::Got::Frame) << line;
+    expectSame(got, f);
+    char text[stm32::kSlcanMaxLine];
+    const int n = stm32::encodeSlcan(toFirmware(f), text);
+    EXPECT_EQ(std::string(text, static_cast<std::size_t>(n)), line);
+  }
+}
+
+}  // namespace
+}  // namespace hil::fwif
