@@ -240,6 +240,9 @@ MissionOutputs Mission::serve(const MissionInputs& in) {
   ++trip_;
   if (planned_ahead_) {
     planned_ahead_ = false;
+    // A serve that timed out or went by count may have left balls in the track: the plan made
+    // for an empty one would overfill it.
+    if (capacityLeft() != c_.storage.trip_capacity) startPlan(capacityLeft());
     enter(msg::State::Plan, in.now_us);  // its last generations, if the serve was quicker than them
   } else if (map_.confirmedCount() > 0) {
     startPlan(capacityLeft());

@@ -86,6 +86,72 @@ TEST(SerialFramings, BothMeetTheDocumentsVector) {
   EXPECT_EQ(stm32::crc16Ccitt(check, 9), 0x29B1);
 }
 
+TEST(SerialFramings, TheFirmwareReadsTheDocumentsSecondVector) {
+  // 1ABCDEF0#R2 (extended remote) then 010#: the remote request has no fw::Frame, the second does.
+  const std::vector<std::uint8_t> wire{0x01, 0x08, 0x90, 0x03, 0xF0, 0xDE, 0xBC, 0x1A, 0x10, 0x03, 0x50, 0x01, 0x00};
+  stm32::CobsDecoder decoder;
+  std::vector<fw::Frame> got;
+  for (std::uint8_t b : wire)
+    if (decoder.push(b))
+      for (fw::Frame f; decoder.next(f);) got.push_back(f);
+  EXPECT_EQ(decoder.badPackets(), 0u);
+  EXPECT_EQ(decoder.unsupported(), 1u);
+  ASSERT_EQ(got.size(), 1u);
+  EXPECT_EQ(got[0].id, 0x010u);
+  EXPECT_EQ(got[0].len, 0);
+}
+
+TEST(SerialFramings, TheFirmwareNeverHandsOutFramesOfARejectedPacket) {
+  stm32::CobsDecoder decoder;
+  fw::Frame f;
+  // Bytes that decode (a wrong CRC, a packet too short, a code past the end), each then asked for frames.
+  for (const std::vector<std::uint8_t>& bad : {std::vector<std::uint8_t>{0x05, 0x23, 0x19, 0xDE, 0xAD, 0x00},
+                                                std::vector<std::uint8_t>{0x03, 0x23, 0x19, 0x00},
+                                                std::vector<std::uint8_t>{0x04, 0x10, 0x00}}) {
+    for (std::uint8_t b : bad) EXPECT_FALSE(decoder.push(b));
+    EXPECT_FALSE(decoder.next(f));
+  }
+  EXPECT_EQ(decoder.badPackets(), 3u);
+  // A record no bus carries, with a right CRC, makes the whole packet corrupt: a classic (short
+  // form) frame of length code 9, 12 bytes, after a good record.
+  std::vector<std::uint8_t> p{0x23, 0x19, 0xDE, 0xAD, 0x01, 0x23, 0x49};  // 123#DEAD01, then id 0x123 code 9
+  for (int k = 0; k < 12; ++k) p.push_back(static_cast<std::uint8_t>(0x11 + k));
+  const std::uint16_t crc = crc16Ccitt(p);
+  p.push_back(static_cast<std::uint8_t>(crc >> 8));
+  p.push_back(static_cast<std::uint8_t>(crc));
+  std::vector<std::uint8_t> cobs{0};  // COBS by the rule: each run after its length + 1
+  std::size_t code_at = 0;
+  for (std::uint8_t b : p) {
+    if (b == 0) {
+      code_at = cobs.size();
+      cobs.push_back(0);
+    } else {
+      cobs.push_back(b);
+    }
+    cobs[code_at] = static_cast<std::uint8_t>(cobs.size() - code_at);
+  }
+  cobs.push_back(0);
+  for (std::uint8_t b : cobs) EXPECT_FALSE(decoder.push(b));
+  EXPECT_FALSE(decoder.next(f));
+  EXPECT_EQ(decoder.badPackets(), 4u);
+  CobsReader bench;  // the bench's reader agrees
+  std::vector<CanFrame> frames;
+  EXPECT_EQ(bench.feed({reinterpret_cast<const char*>(cobs.data()), cobs.size()}, frames).bad_packets, 1u);
+  EXPECT_TRUE(frames.empty());
+}
+
+TEST(SerialFramings, AnSlcanReaderNeverTakesABinaryStreamForACommand) {
+  std::string wire(1, '\0');
+  CanFrame f;
+  f.id = 0x00D;  // 0x0D bytes in the packet: SLCAN's line end
+  f.len = 2;
+  f.data[0] = 0x0D, f.data[1] = 0x0D;
+  encodeCobsPackets(std::vector<CanFrame>{f}, wire);
+  stm32::SlcanDecoder slcan;
+  fw::Frame out;
+  for (char c : wire) EXPECT_NE(slcan.push(static_cast<std::uint8_t>(c), out), stm32::SlcanDecoder::Got::Command);
+}
+
 TEST(SerialFramings, TheFirmwareDropsACorruptPacketWholeAndSkipsFramesItCannotHold) {
   CanFrame remote;
   remote.rtr = true;

@@ -29,17 +29,19 @@ bool hexValue(const char* p, int n, std::uint32_t& out) {
 
 SlcanDecoder::Got SlcanDecoder::push(std::uint8_t b, fw::Frame& out) {
   if (b != '\r') {
+    if (b < 0x20 || b > 0x7E) unprintable_ = true;  // SLCAN is printable ASCII: not a line of it
     if (len_ < static_cast<int>(sizeof line_)) line_[len_++] = static_cast<char>(b);
     else overlong_ = true;
     return Got::Nothing;
   }
   Got got = Got::Nothing;
+  overlong_ = overlong_ || unprintable_;
   const bool frame = len_ > 0 && (line_[0] == 't' || line_[0] == 'T');
   if (overlong_ || (frame && !parse(out))) ++bad_;
   else if (frame) got = Got::Frame;
   else if (len_ > 0) got = Got::Command;
   len_ = 0;
-  overlong_ = false;
+  overlong_ = unprintable_ = false;
   return got;
 }
 
@@ -85,6 +87,7 @@ std::uint16_t crc16Ccitt(const std::uint8_t* p, int n) {
 }
 
 bool CobsDecoder::push(std::uint8_t b) {
+  pos_ = packet_len_ = 0;  // a new byte: whatever next() had not handed out is gone
   if (b != 0) {
     if (encoded_len_ < static_cast<int>(sizeof encoded_)) encoded_[encoded_len_++] = b;
     else overflow_ = true;
@@ -93,6 +96,7 @@ bool CobsDecoder::push(std::uint8_t b) {
   const bool empty = encoded_len_ == 0 && !overflow_;  // 0 0: a resynchronisation, no packet
   const bool ok = !empty && !overflow_ && decode();
   if (!empty && !ok) ++bad_;
+  if (!ok) pos_ = packet_len_ = 0;  // a rejected packet yields nothing
   encoded_len_ = 0;
   overflow_ = false;
   return ok;
@@ -126,7 +130,14 @@ bool CobsDecoder::record(int at, Record& r) const {
   r.flags = long_form ? packet_[at + 2] : 0;
   r.data_at = at + (long_form ? 7 : 2);
   r.size = r.data_at - at + ((r.flags & kRemote) != 0 ? 0 : r.len);
-  return r.data_at <= packet_len_ && at + r.size <= packet_len_;
+  if (r.data_at > packet_len_ || at + r.size > packet_len_) return false;
+  // What no CAN bus carries makes the packet corrupt, as the bench's reader has it.
+  const bool fd = (r.flags & kFd) != 0;
+  if ((!fd && r.len > 8) || (fd && (r.flags & kRemote) != 0)) return false;
+  if (!long_form) return true;
+  const std::uint32_t id = static_cast<std::uint32_t>(packet_[at + 3] | packet_[at + 4] << 8 | packet_[at + 5] << 16) |
+                           static_cast<std::uint32_t>(packet_[at + 6]) << 24;
+  return id <= ((r.flags & kExtended) != 0 ? 0x1FFFFFFFu : 0x7FFu);
 }
 
 bool CobsDecoder::next(fw::Frame& out) {
@@ -134,7 +145,7 @@ bool CobsDecoder::next(fw::Frame& out) {
   while (pos_ < packet_len_ && record(pos_, r)) {
     const int at = pos_;
     pos_ += r.size;
-    if ((r.flags & (kRemote | kFd)) != 0 || r.len > 8) {
+    if ((r.flags & (kRemote | kFd)) != 0) {
       ++unsupported_;  // no fw::Frame for it: a classic data frame is all the core handles
       continue;
     }

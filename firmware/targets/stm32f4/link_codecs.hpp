@@ -12,7 +12,7 @@
 namespace stm32 {
 
 // SLCAN: frames t/T. A line that is a command (an adapter's O, C, Sn, …) asks for an
-// acknowledgement ("\r"); a malformed or overlong frame line is counted and skipped.
+// acknowledgement ("\r"); a malformed, overlong or unprintable line is counted and skipped.
 class SlcanDecoder {
  public:
   enum class Got : std::uint8_t { Nothing, Frame, Command };
@@ -24,16 +24,16 @@ class SlcanDecoder {
 
   char line_[40];  // the longest frame line: T + 8 + 1 + 16 = 26 characters
   int len_ = 0;
-  bool overlong_ = false;
+  bool overlong_ = false, unprintable_ = false;  // the line so far: bad either way
   std::uint32_t bad_ = 0;
 };
 inline constexpr int kSlcanMaxLine = 27;  // bytes encodeSlcan writes at most
 int encodeSlcan(const fw::Frame& f, char* out);
 
 // COBS packets. push() returns true when a byte completes a packet that passed its CRC; its
-// frames then come out of next() one by one. A corrupt packet (CRC, a record cut short) is
-// counted and dropped whole; a record the firmware has no frame for (remote, FD) is counted and
-// skipped.
+// frames then come out of next() one by one, until the next push(). A corrupt packet (CRC, a
+// record cut short or one no bus carries) is counted and dropped whole; a record the firmware
+// has no frame for (remote, FD) is counted and skipped.
 class CobsDecoder {
  public:
   bool push(std::uint8_t byte);

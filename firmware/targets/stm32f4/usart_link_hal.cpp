@@ -14,8 +14,9 @@ bool UsartLinkHal::receive(fw::Frame& out) {
   std::uint8_t b = 0;
   while (usartRead(b)) {
     // Until one framing has made sense of the bytes, both decoders read them: a COBS packet
-    // passing its CRC, or an SLCAN line, decides. Bytes QEMU dropped before the USART was on
-    // cost one bad packet or line, never the choice.
+    // passing its CRC, or a printable SLCAN line (a frame or a command), decides. Bytes QEMU
+    // dropped before the USART was on cost one bad packet or line, never the choice; a COBS
+    // stream opens with 0x00, which no SLCAN line holds.
     if (framing_ != Framing::Slcan && cobs_.push(b)) {
       framing_ = Framing::Cobs;
       if (cobs_.next(out)) return true;
