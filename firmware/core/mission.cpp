@@ -236,6 +236,7 @@ MissionOutputs Mission::serve(const MissionInputs& in) {
   const bool timed_out = t >= m.serve_timeout_us;
   if (!emptied && !timed_out) return o;
   if (timed_out) flags_ |= kFlagServeTimedOut;
+  else track_.emptied();  // the end laser (or the stored count) says so
   collected_in_trip_ = 0;
   ++trip_;
   if (planned_ahead_) {

@@ -30,8 +30,11 @@ class TrackMonitor {
   bool endStuck(std::uint64_t now_us, std::uint64_t still_us) const {
     return end_same_since_ != kNever && elapsedUs(now_us, end_same_since_) > still_us;
   }
-  // Balls lying in the track by the start laser (0 until it has read).
+  // Balls lying in the track by the start laser (0 until it has read, and after emptied()).
   int ballsInTrack() const;
+  // A serve has emptied the track: the start laser's last settled count is history. Without
+  // this a start laser gone dark would keep the count of the balls just served.
+  void emptied() { settled_ = -1.0f; }
   // True when the start range has held still since its last change: no ball is rolling in.
   bool startSettled() const { return settled_ >= 0.0f && settled_ == candidate_; }
 

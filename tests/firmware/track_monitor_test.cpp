@@ -7,6 +7,12 @@ namespace {
 
 constexpr std::uint64_t kMs = 1000;
 
+// m, the start laser's range with `balls` lying in the track.
+float rangeWith(const StorageConfig& c, float balls) {
+  const float d = 2.0f * c.ball_radius;
+  return static_cast<float>(c.track_capacity) * d + c.start_gap - balls * d;
+}
+
 TEST(TrackMonitor, SaysFullOnlyAfterTheRangeStaysShortForTheDebounce) {
   const StorageConfig c;
   TrackMonitor m(c);
@@ -66,14 +72,27 @@ TEST(TrackMonitor, TellsAStuckEndLaserFromALiveOneByItsNoise) {
 TEST(TrackMonitor, CountsTheBallsLyingInTheTrackOnceTheReadingSettles) {
   const StorageConfig c;
   TrackMonitor m(c);
-  const float d = 2.0f * c.ball_radius, length = static_cast<float>(c.track_capacity) * d + c.start_gap;
   std::uint64_t t = 0;
-  for (; t < 200 * kMs; t += 20 * kMs) m.onStartRange(length - 3.0f * d, true, t);
+  for (; t < 200 * kMs; t += 20 * kMs) m.onStartRange(rangeWith(c, 3), true, t);
   EXPECT_EQ(m.ballsInTrack(), 0);  // not settled yet
-  for (; t < 600 * kMs; t += 20 * kMs) m.onStartRange(length - 3.0f * d + 0.002f, true, t);
+  for (; t < 600 * kMs; t += 20 * kMs) m.onStartRange(rangeWith(c, 3) + 0.002f, true, t);
   EXPECT_EQ(m.ballsInTrack(), 3);
   for (; t < 700 * kMs; t += 20 * kMs) m.onStartRange(0.0f, true, t);  // one dropping in
   EXPECT_EQ(m.ballsInTrack(), 3);
+}
+
+TEST(TrackMonitor, AnEmptiedTrackCountsNoBallsUntilADarkStartLaserReadsAgain) {
+  const StorageConfig c;
+  TrackMonitor m(c);
+  std::uint64_t t = 0;
+  for (; t < 600 * kMs; t += 20 * kMs) m.onStartRange(rangeWith(c, 7), true, t);
+  ASSERT_EQ(m.ballsInTrack(), 7);
+  m.emptied();  // served, with the start laser dark from here on
+  for (; t < 2000 * kMs; t += 20 * kMs) m.onStartRange(0.0f, false, t);
+  EXPECT_EQ(m.ballsInTrack(), 0);
+  EXPECT_FALSE(m.startSettled());
+  for (; t < 2600 * kMs; t += 20 * kMs) m.onStartRange(rangeWith(c, 2), true, t);  // back, two balls in
+  EXPECT_EQ(m.ballsInTrack(), 2);
 }
 
 }  // namespace
