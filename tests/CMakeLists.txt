@@ -214,6 +214,11 @@ add_test(NAME QemuGuestFaultEndsTheRunAsCrashWithItsFaultRegisters
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/firmware/qemu_fault_run.sh $<TARGET_FILE:hilbench>
           ${PROJECT_BINARY_DIR}/stm32f4/hil_stm32f4_fault_test.elf ${PROJECT_SOURCE_DIR}/bench/scenarios/smoke.yaml)
 set_tests_properties(QemuGuestFaultEndsTheRunAsCrashWithItsFaultRegisters PROPERTIES LABELS "bench;qemu" SKIP_RETURN_CODE 77 TIMEOUT 120)
+# Ctrl-C in mid-run: the verdict error, and no QEMU left behind.
+add_test(NAME QemuIsStoppedWhenTheRunIsInterrupted
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/firmware/qemu_interrupt.sh $<TARGET_FILE:hilbench>
+          ${PROJECT_BINARY_DIR}/stm32f4/hil_stm32f4_firmware.elf ${PROJECT_SOURCE_DIR}/bench/scenarios/smoke.yaml)
+set_tests_properties(QemuIsStoppedWhenTheRunIsInterrupted PROPERTIES LABELS "bench;qemu" SKIP_RETURN_CODE 77 TIMEOUT 120)
 # The whole of paper_16_balls.yaml under QEMU (minutes): registered with
 # -DHIL_QEMU_LONG=ON, which .ci/run's last stage sets (label qemu_long).
 option(HIL_QEMU_LONG "Register the whole paper_16_balls.yaml run under QEMU as a ctest (label qemu_long)" OFF)

@@ -9,10 +9,8 @@ set -u
 bench=${1:?usage: qemu_fault_run.sh HILBENCH FAULT_ELF SCENARIO}
 elf=${2:?usage: qemu_fault_run.sh HILBENCH FAULT_ELF SCENARIO}
 scenario=${3:?usage: qemu_fault_run.sh HILBENCH FAULT_ELF SCENARIO}
-command -v qemu-system-arm >/dev/null 2>&1 || { echo "SKIP: qemu-system-arm not found (scripts/setup.sh installs it)"; exit 77; }
-[ -f "$elf" ] || { echo "SKIP: $elf not built (arm-none-eabi-g++ missing when the build was configured)"; exit 77; }
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
+. "$(dirname "$0")/qemu_common.sh"
+require_qemu_and "$elf"
 timeout 60 "$bench" run "$scenario" --quiet --out "$work" --firmware "qemu:$elf"
 status=$?
 [ $status -eq 124 ] && { echo "FAIL: the run did not end within 60 s"; exit 1; }

@@ -18,10 +18,8 @@ scenario=${3:?$usage}
 link=${4:?$usage}
 duration=()
 [ $# -ge 5 ] && duration=(--duration "$5")
-command -v qemu-system-arm >/dev/null 2>&1 || { echo "SKIP: qemu-system-arm not found (scripts/setup.sh installs it)"; exit 77; }
-[ -f "$elf" ] || { echo "SKIP: $elf not built (arm-none-eabi-g++ missing when the build was configured)"; exit 77; }
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
+. "$(dirname "$0")/qemu_common.sh"
+require_qemu_and "$elf"
 "$bench" run "$scenario" "${duration[@]}" --quiet --out "$work/inproc"
 start=$(date +%s.%N)
 "$bench" run "$scenario" "${duration[@]}" --quiet --out "$work/qemu" --firmware "qemu:$elf" --link "$link"
