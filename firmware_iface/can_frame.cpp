@@ -20,11 +20,10 @@ bool sendable(const CanFrame& f) {
   return validLength(f.len, f.fd) && !(f.rtr && f.fd) && f.id <= (f.extended ? 0x1FFFFFFFu : 0x7FFu);
 }
 
-std::uint8_t fdLengthFor(std::size_t bytes) {
-  static constexpr std::uint8_t kLengths[] = {0, 1, 2, 3, 4, 5, 6, 7, 8, 12, 16, 20, 24, 32, 48, 64};
-  for (std::uint8_t l : kLengths)
-    if (l >= bytes) return l;
-  return 64;
+std::uint8_t dlcFor(std::size_t bytes) {
+  std::uint8_t code = 0;
+  while (code < 15 && kDlcLengths[code] < bytes) ++code;
+  return code;
 }
 
 static const char kHex[] = "0123456789ABCDEF";

@@ -27,8 +27,12 @@ bool validLength(std::uint8_t len, bool fd);
 // Whether a frame can go on a link at all: a length its kind allows, no RTR on FD, an
 // identifier that fits. Transports refuse others (send → IoStatus::Error) instead of packing them.
 bool sendable(const CanFrame& f);
-// The FD data-length code for a byte count (rounds up to the next FD length).
-std::uint8_t fdLengthFor(std::size_t bytes);
+// CAN FD's data-length codes: the bytes each of the 16 codes stands for (classic CAN uses 0–8).
+inline constexpr std::uint8_t kDlcLengths[16] = {0, 1, 2, 3, 4, 5, 6, 7, 8, 12, 16, 20, 24, 32, 48, 64};
+// The smallest data-length code whose length holds `bytes` (15 for anything over 48).
+std::uint8_t dlcFor(std::size_t bytes);
+// The FD length for a byte count (rounds up to the next FD length).
+inline std::uint8_t fdLengthFor(std::size_t bytes) { return kDlcLengths[dlcFor(bytes)]; }
 
 // candump's compact form: "123#DEADBEEF", "12345678#00", "123#R", "123#R4" (remote request
 // for 4 bytes), "123##1AABB" (FD, flags nibble).

@@ -5,20 +5,16 @@
 namespace hil::fwif {
 namespace {
 
-constexpr std::uint8_t kFdLengths[16] = {0, 1, 2, 3, 4, 5, 6, 7, 8, 12, 16, 20, 24, 32, 48, 64};
 constexpr std::uint16_t kLongForm = 0x8000;
 enum Flag : std::uint8_t { kExtended = 1, kRemote = 2, kFd = 4, kBrs = 8 };
 
-std::uint8_t lengthCode(std::uint8_t len) {
-  std::uint8_t code = 0;
-  while (kFdLengths[code] < len) ++code;
-  return code;
-}
-
 bool shortForm(const CanFrame& f) { return !f.extended && !f.rtr && !f.fd; }
 
+// The bytes of one record for a sendable frame.
+std::size_t recordSize(const CanFrame& f) { return (shortForm(f) ? 2 : 7) + (f.rtr ? 0 : f.len); }
+
 void appendRecord(const CanFrame& f, std::vector<std::uint8_t>& p) {
-  const auto header = static_cast<std::uint16_t>((shortForm(f) ? f.id : 0) | lengthCode(f.len) << 11 | (shortForm(f) ? 0 : kLongForm));
+  const auto header = static_cast<std::uint16_t>((shortForm(f) ? f.id : 0) | dlcFor(f.len) << 11 | (shortForm(f) ? 0 : kLongForm));
   p.push_back(static_cast<std::uint8_t>(header));
   p.push_back(static_cast<std::uint8_t>(header >> 8));
   if (!shortForm(f)) {
@@ -81,8 +77,6 @@ std::uint16_t crc16Ccitt(std::span<const std::uint8_t> bytes) {
   return crc;
 }
 
-std::size_t recordSize(const CanFrame& f) { return (shortForm(f) ? 2 : 7) + (f.rtr ? 0 : f.len); }
-
 std::size_t encodeCobsPackets(std::span<const CanFrame> frames, std::string& out) {
   std::vector<std::uint8_t> p;
   p.reserve(kCobsMaxPacket);
@@ -106,7 +100,7 @@ bool CobsReader::decodePacket(std::vector<CanFrame>& out) const {
     const auto header = static_cast<std::uint16_t>(p[i] | p[i + 1] << 8);
     i += 2;
     CanFrame f;
-    f.len = kFdLengths[header >> 11 & 0xF];
+    f.len = kDlcLengths[header >> 11 & 0xF];
     if (header & kLongForm) {
       if (end - i < 5) return out.resize(first), false;
       const std::uint8_t flags = p[i];

@@ -22,9 +22,6 @@ inline constexpr std::size_t kCobsMaxPacket = 254;  // bytes of records + CRC be
 // CRC-16/CCITT-FALSE (poly 0x1021, init 0xFFFF, no reflection, no final xor).
 std::uint16_t crc16Ccitt(std::span<const std::uint8_t> bytes);
 
-// The bytes of one record for a sendable frame.
-std::size_t recordSize(const CanFrame& f);
-
 // Packs `frames` (all sendable) into as few packets as fit kCobsMaxPacket, appends each encoded
 // with its 0 delimiter to `out`, and returns how many packets that was.
 std::size_t encodeCobsPackets(std::span<const CanFrame> frames, std::string& out);

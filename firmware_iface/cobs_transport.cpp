@@ -22,7 +22,7 @@ IoStatus CobsTransport::sendAll(std::span<const CanFrame> frames) {
     }
   }
   std::string bytes(started_ ? 0 : 1, '\0');
-  const std::size_t packets = encodeCobsPackets(frames, bytes);
+  encodeCobsPackets(frames, bytes);
   const IoStatus s = writeBytes(bytes);
   if (s != IoStatus::Ok) {
     ++stats_.send_failures;
@@ -30,7 +30,6 @@ IoStatus CobsTransport::sendAll(std::span<const CanFrame> frames) {
   }
   started_ = true;
   stats_.sent += frames.size();
-  packets_sent_ += packets;
   return s;
 }
 

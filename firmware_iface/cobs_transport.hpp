@@ -23,7 +23,6 @@ class CobsTransport final : public ByteStreamTransport {
 
   IoStatus send(const CanFrame& frame) override { return sendAll(std::span(&frame, 1)); }
   IoStatus sendAll(std::span<const CanFrame> frames) override;
-  std::uint64_t packetsSent() const { return packets_sent_; }
 
  private:
   void consume(std::string_view bytes) override;
@@ -31,7 +30,6 @@ class CobsTransport final : public ByteStreamTransport {
   bool started_ = false;  // the leading 0 has gone out
   CobsReader reader_;
   std::vector<CanFrame> decoded_;
-  std::uint64_t packets_sent_ = 0;
 };
 
 }  // namespace hil::fwif

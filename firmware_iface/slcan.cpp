@@ -7,7 +7,6 @@ namespace hil::fwif {
 namespace {
 
 constexpr char kHex[] = "0123456789ABCDEF";
-constexpr std::uint8_t kFdLengths[16] = {0, 1, 2, 3, 4, 5, 6, 7, 8, 12, 16, 20, 24, 32, 48, 64};
 
 int hexDigit(char c) {
   if (c >= '0' && c <= '9') return c - '0';
@@ -36,11 +35,7 @@ std::string encodeSlcan(const CanFrame& f) {
   char id[9];
   std::snprintf(id, sizeof id, f.extended ? "%08X" : "%03X", static_cast<unsigned>(f.id));
   s += id;
-  int code = f.len;
-  if (f.fd)
-    for (int i = 0; i < 16; ++i)
-      if (kFdLengths[i] == f.len) code = i;
-  s += kHex[code & 0xF];
+  s += kHex[dlcFor(f.len) & 0xF];
   if (!f.rtr)
     for (std::size_t i = 0; i < f.len; ++i) {
       s += kHex[f.data[i] >> 4];
@@ -74,7 +69,7 @@ SlcanLine parseSlcan(std::string_view line) {
   if (!hexNumber(line.substr(1, id_len), f.id) || f.id > (f.extended ? 0x1FFFFFFFu : 0x7FFu)) return out;
   const int code = hexDigit(line[1 + id_len]);
   if (code < 0 || (!f.fd && code > 8)) return out;
-  f.len = f.fd ? kFdLengths[code] : static_cast<std::uint8_t>(code);
+  f.len = kDlcLengths[code];  // classic: 0–8, the code itself
   const std::size_t data_chars = f.rtr ? 0 : 2u * f.len;
   const std::size_t rest = line.size() - (2 + id_len);
   if (rest != data_chars && rest != data_chars + 4) return out;  // optional timestamp

@@ -134,16 +134,15 @@ bool CobsDecoder::record(int at, Record& r) const {
   // What no CAN bus carries makes the packet corrupt, as the bench's reader has it.
   const bool fd = (r.flags & kFd) != 0;
   if ((!fd && r.len > 8) || (fd && (r.flags & kRemote) != 0)) return false;
-  if (!long_form) return true;
-  const std::uint32_t id = static_cast<std::uint32_t>(packet_[at + 3] | packet_[at + 4] << 8 | packet_[at + 5] << 16) |
+  r.id = !long_form ? r.header & 0x7FF
+                     : static_cast<std::uint32_t>(packet_[at + 3] | packet_[at + 4] << 8 | packet_[at + 5] << 16) |
                            static_cast<std::uint32_t>(packet_[at + 6]) << 24;
-  return id <= ((r.flags & kExtended) != 0 ? 0x1FFFFFFFu : 0x7FFu);
+  return r.id <= ((r.flags & kExtended) != 0 ? 0x1FFFFFFFu : 0x7FFu);
 }
 
 bool CobsDecoder::next(fw::Frame& out) {
   Record r;
   while (pos_ < packet_len_ && record(pos_, r)) {
-    const int at = pos_;
     pos_ += r.size;
     if ((r.flags & (kRemote | kFd)) != 0) {
       ++unsupported_;  // no fw::Frame for it: a classic data frame is all the core handles
@@ -151,9 +150,7 @@ bool CobsDecoder::next(fw::Frame& out) {
     }
     out = fw::Frame{};
     out.extended = (r.flags & kExtended) != 0;
-    out.id = (r.header & 0x8000) == 0 ? r.header & 0x7FF
-                                      : static_cast<std::uint32_t>(packet_[at + 3] | packet_[at + 4] << 8 | packet_[at + 5] << 16) |
-                                            static_cast<std::uint32_t>(packet_[at + 6]) << 24;
+    out.id = r.id;
     out.len = static_cast<std::uint8_t>(r.len);
     for (int i = 0; i < r.len; ++i) out.data[i] = packet_[r.data_at + i];
     return true;

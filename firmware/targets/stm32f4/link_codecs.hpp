@@ -44,6 +44,7 @@ class CobsDecoder {
  private:
   struct Record {
     unsigned header = 0;
+    std::uint32_t id = 0;
     std::uint8_t flags = 0;
     int len = 0, data_at = 0, size = 0;  // bytes: payload, where it starts, the whole record
   };
