@@ -73,6 +73,37 @@ TEST(SerialFramings, TheBenchReadsTheFirmwaresBinaryFrames) {
   EXPECT_EQ(got, frames);
 }
 
+TEST(SerialFramings, TheBenchReadsTheFirmwaresBatchedPacketsAndAFullPacketRefusesTheNextFrame) {
+  std::vector<CanFrame> frames;
+  for (int round = 0; round < 4; ++round)
+    for (const CanFrame& f : classicFrames()) frames.push_back(f);
+  stm32::CobsPacker packet;
+  std::string wire;
+  std::size_t packets = 0;
+  const auto send = [&] {
+    std::uint8_t bytes[stm32::CobsPacker::kMaxPacket];
+    const int n = packet.finish(bytes);
+    ASSERT_LE(n, stm32::CobsPacker::kMaxPacket);
+    wire.append(reinterpret_cast<const char*>(bytes), static_cast<std::size_t>(n));
+    ++packets;
+  };
+  for (const CanFrame& f : frames) {
+    if (packet.add(toFirmware(f))) continue;
+    send();
+    ASSERT_TRUE(packet.empty());
+    ASSERT_TRUE(packet.add(toFirmware(f)));
+  }
+  send();
+  std::uint8_t none[stm32::CobsPacker::kMaxPacket];
+  EXPECT_EQ(packet.finish(none), 0);  // an empty packet is never sent
+  EXPECT_GE(packets, 3u);
+  EXPECT_LT(packets, frames.size() / 10);
+  CobsReader reader;
+  std::vector<CanFrame> got;
+  EXPECT_EQ(reader.feed(wire, got).bad_packets, 0u);
+  EXPECT_EQ(got, frames);
+}
+
 TEST(SerialFramings, BothMeetTheDocumentsVector) {
   fw::Frame f;
   f.id = 0x123;

@@ -16,6 +16,7 @@ auto& kDwtCtrl = reg<0xE0001000>();
 auto& kDwtCyccnt = reg<0xE0001004>();
 
 constexpr std::uint32_t kTicksPerMs = kCoreHz / 1000;
+constexpr std::uint32_t kSysTickOn = 0x7, kSysTickOff = 0x6;  // processor clock, interrupt, ENABLE
 constexpr std::uint32_t kPaint = 0xA5A5A5A5u;
 
 volatile std::uint32_t g_millis = 0;
@@ -26,7 +27,7 @@ CycleSource g_source = CycleSource::SysTick;
 void startSysTick() {
   kSysTickLoad = kTicksPerMs - 1;
   kSysTickVal = 0;
-  kSysTickCtrl = 0x7;  // processor clock, interrupt, enable
+  kSysTickCtrl = kSysTickOn;
   kDemcr = kDemcr | (1u << 24);  // TRCENA: the DWT on
   kDwtCyccnt = 0;
   kDwtCtrl = kDwtCtrl | 1u;  // CYCCNTENA
@@ -69,6 +70,16 @@ std::uint32_t stackHighWater() {
   const std::uint32_t* p = &_sstack;
   while (*p == kPaint) ++p;  // the lowest word the stack ever wrote
   return static_cast<std::uint32_t>(reinterpret_cast<std::uintptr_t>(&_estack) - reinterpret_cast<std::uintptr_t>(p));
+}
+
+void sleepUntil(bool (*ready)()) {
+  asm volatile("cpsid i" ::: "memory");
+  if (!ready()) {
+    kSysTickCtrl = kSysTickOff;  // the count holds
+    asm volatile("dsb\n wfi" ::: "memory");  // a pending interrupt wakes it even while masked
+    kSysTickCtrl = kSysTickOn;
+  }
+  asm volatile("cpsie i" ::: "memory");  // the interrupt that woke it runs now
 }
 
 }  // namespace stm32

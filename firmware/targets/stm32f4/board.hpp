@@ -19,4 +19,13 @@ std::uint32_t cycles();             // free-running, wraps at 32 bits
 CycleSource cycleSource();          // which counter cycles() reads (decided by startSysTick)
 std::uint32_t stackHighWater();     // bytes of stack ever used (painted at reset)
 
+// Sleeps (WFI) until an interrupt, unless `ready()` already holds; checked with interrupts masked,
+// so a byte arriving between the check and the WFI still wakes it. SysTick is paused across the
+// sleep: under QEMU's `-icount sleep=off` a pending SysTick makes an idle guest's clock jump to
+// it at once, so a sleeping guest would run its SysTick interrupts back to back and hold up the
+// USART's bytes (BENCHMARKS.md, "Under QEMU"). Only a lockstep firmware, whose time comes from
+// SYNC, may sleep so: the time stands still while it sleeps, and cycles() (where it reads
+// SysTick) counts the cycles awake, which is what a loop's budget measures.
+void sleepUntil(bool (*ready)());
+
 }  // namespace stm32

@@ -25,7 +25,10 @@ int main() {
   auto* core = new (g_core) fw::Firmware(g_config, g_hal);
   fw::LockstepLoop loop(g_hal);  // latched delivery, declared before the first STEP_DONE
   for (;;) {
-    if (loop.poll(*core) == 0) asm volatile("wfi");  // until the next byte (or SysTick)
+    if (loop.poll(*core) == 0) {
+      g_hal.flush();  // the step's answer, STEP_DONE last, as one packet
+      stm32::sleepUntil(stm32::usartHasData);  // until the next byte
+    }
     if (core->resetRequested()) {
       core->~Firmware();
       core = new (g_core) fw::Firmware(g_config, g_hal);

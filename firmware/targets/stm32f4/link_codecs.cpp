@@ -159,37 +159,50 @@ bool CobsDecoder::next(fw::Frame& out) {
   return false;
 }
 
-int encodeCobs(const fw::Frame& f, std::uint8_t* out) {
-  std::uint8_t p[2 + 5 + 8 + 2];
-  int n = 0;
+bool CobsPacker::add(const fw::Frame& f) {
   const unsigned len = f.len <= 8 ? f.len : 8u;
+  const int size = 2 + (f.extended ? 5 : 0) + static_cast<int>(len);
+  if (len_ + size > kMaxRecords) return false;
   const unsigned header = (f.extended ? 0x8000u : f.id & 0x7FFu) | len << 11;
-  p[n++] = static_cast<std::uint8_t>(header);
-  p[n++] = static_cast<std::uint8_t>(header >> 8);
+  records_[len_++] = static_cast<std::uint8_t>(header);
+  records_[len_++] = static_cast<std::uint8_t>(header >> 8);
   if (f.extended) {
-    p[n++] = kExtended;
-    for (int shift = 0; shift < 32; shift += 8) p[n++] = static_cast<std::uint8_t>(f.id >> shift);
+    records_[len_++] = kExtended;
+    for (int shift = 0; shift < 32; shift += 8) records_[len_++] = static_cast<std::uint8_t>(f.id >> shift);
   }
-  for (unsigned i = 0; i < len; ++i) p[n++] = f.data[i];
-  const std::uint16_t crc = crc16Ccitt(p, n);
-  p[n++] = static_cast<std::uint8_t>(crc >> 8);
-  p[n++] = static_cast<std::uint8_t>(crc);
-  // COBS: each run of non-zero bytes is preceded by its length + 1; then the delimiter.
+  for (unsigned i = 0; i < len; ++i) records_[len_++] = f.data[i];
+  return true;
+}
+
+int CobsPacker::finish(std::uint8_t* out) {
+  if (len_ == 0) return 0;
+  const std::uint16_t crc = crc16Ccitt(records_, len_);
+  const std::uint8_t tail[2] = {static_cast<std::uint8_t>(crc >> 8), static_cast<std::uint8_t>(crc)};
+  // COBS: each run of non-zero bytes is preceded by its length + 1; then the delimiter. Runs
+  // never reach 254 bytes, as records and CRC hold at most 254.
   int m = 0, code_at = m++;
   std::uint8_t code = 1;
-  for (int i = 0; i < n; ++i) {
-    if (p[i] == 0) {
+  for (int i = 0; i < len_ + 2; ++i) {
+    const std::uint8_t b = i < len_ ? records_[i] : tail[i - len_];
+    if (b == 0) {
       out[code_at] = code;
       code_at = m++;
       code = 1;
     } else {
-      out[m++] = p[i];
+      out[m++] = b;
       ++code;
     }
   }
   out[code_at] = code;
   out[m++] = 0;
+  len_ = 0;
   return m;
+}
+
+int encodeCobs(const fw::Frame& f, std::uint8_t* out) {
+  CobsPacker packet;
+  packet.add(f);
+  return packet.finish(out);
 }
 
 }  // namespace stm32

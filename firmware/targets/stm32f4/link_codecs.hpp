@@ -57,8 +57,23 @@ class CobsDecoder {
   bool overflow_ = false;
   std::uint32_t bad_ = 0, unsupported_ = 0;
 };
+// A packet of several frames being sent: records are added until one no longer fits, then
+// finish() writes the packet (CRC, COBS, delimiter) and starts the next. Batching a lockstep
+// step's answer so costs one CRC and two framing bytes instead of four bytes a frame.
+class CobsPacker {
+ public:
+  static constexpr int kMaxRecords = 252;  // bytes: records and CRC fit COBS's 254 with one code
+  static constexpr int kMaxPacket = 256;   // bytes finish() writes at most
+  bool add(const fw::Frame& f);            // false, unchanged, when its record does not fit
+  int finish(std::uint8_t* out);           // bytes written; 0 when nothing was added
+  bool empty() const { return len_ == 0; }
+
+ private:
+  std::uint8_t records_[kMaxRecords];
+  int len_ = 0;
+};
 inline constexpr int kCobsMaxFrame = 20;  // bytes encodeCobs writes at most (long form, 8 data)
-int encodeCobs(const fw::Frame& f, std::uint8_t* out);
+int encodeCobs(const fw::Frame& f, std::uint8_t* out);  // a packet of one frame
 
 std::uint16_t crc16Ccitt(const std::uint8_t* bytes, int n);
 

@@ -10,7 +10,7 @@ auto& kDr = reg<0x40011004>();
 auto& kCr1 = reg<0x4001100C>();
 auto& kNvicIser1 = reg<0xE000E104>();
 
-constexpr std::uint32_t kRxne = 1u << 5, kTxe = 1u << 7;
+constexpr std::uint32_t kOre = 1u << 3, kRxne = 1u << 5, kTxe = 1u << 7;
 constexpr std::uint32_t kUe = 1u << 13, kRxneie = 1u << 5, kTe = 1u << 3, kRe = 1u << 2;
 constexpr unsigned kRing = 4096;  // bytes: a latched stop's inputs are a few hundred
 
@@ -32,6 +32,8 @@ bool usartRead(std::uint8_t& byte) {
   return true;
 }
 
+bool usartHasData() { return g_head != g_tail; }
+
 void usartWrite(const char* bytes, int n) {
   for (int i = 0; i < n; ++i) {
     while ((kSr & kTxe) == 0) {
@@ -44,15 +46,16 @@ std::uint32_t usartDropped() { return g_dropped; }
 
 }  // namespace stm32
 
+// One byte an interrupt: a second byte raises it again. Under QEMU each register access takes
+// the emulator's global lock from its I/O thread, so the status register is read once.
 extern "C" void USART1_IRQHandler() {
   using namespace stm32;
-  while ((kSr & kRxne) != 0) {
-    const auto b = static_cast<std::uint8_t>(kDr);
-    if (g_tail - g_head < kRing) {
-      g_ring[g_tail % kRing] = b;
-      g_tail = g_tail + 1;
-    } else {
-      g_dropped = g_dropped + 1;
-    }
+  if ((kSr & (kRxne | kOre)) == 0) return;
+  const auto b = static_cast<std::uint8_t>(kDr);  // SR then DR: clears RXNE and an overrun
+  if (g_tail - g_head < kRing) {
+    g_ring[g_tail % kRing] = b;
+    g_tail = g_tail + 1;
+  } else {
+    g_dropped = g_dropped + 1;
   }
 }

@@ -9,6 +9,7 @@ namespace stm32 {
 
 void usartStart();                  // enables USART1 and its receive interrupt (IRQ 37)
 bool usartRead(std::uint8_t& byte); // the next received byte, if any
+bool usartHasData();                // a received byte waits in the ring
 void usartWrite(const char* bytes, int n);
 std::uint32_t usartDropped();       // bytes lost to a full ring
 

@@ -36,13 +36,20 @@ bool UsartLinkHal::transmit(const fw::Frame& f) {
   // Nothing is sent before the bench has spoken (the first SYNC): Unknown never transmits in
   // lockstep; should it, SLCAN is the framing every tool reads.
   if (framing_ == Framing::Cobs) {
-    std::uint8_t bytes[kCobsMaxFrame];
-    usartWrite(reinterpret_cast<const char*>(bytes), encodeCobs(f, bytes));
+    if (!packet_.add(f)) {
+      flush();
+      packet_.add(f);
+    }
   } else {
     char text[kSlcanMaxLine];
     usartWrite(text, encodeSlcan(f, text));
   }
   return true;
+}
+
+void UsartLinkHal::flush() {
+  std::uint8_t bytes[CobsPacker::kMaxPacket];
+  usartWrite(reinterpret_cast<const char*>(bytes), packet_.finish(bytes));
 }
 
 }  // namespace stm32

@@ -2,7 +2,8 @@
 // The firmware core's HAL on USART1: frames in whichever framing the bench speaks, SLCAN or the
 // compact binary form (link_codecs.hpp), told apart by the first unit that decodes — a COBS
 // packet that passes its CRC or an SLCAN line — and answered in it. The bench chooses the
-// framing (`--link slcan|cobs`); one ELF answers both. Heap-free.
+// framing (`--link slcan|cobs`); one ELF answers both. Heap-free. In the binary framing the frames
+// of a step go out as one packet, when the firmware has nothing left to do (flush()).
 
 #include <cstdint>
 
@@ -17,7 +18,8 @@ class UsartLinkHal final : public fw::Hal {
 
   std::uint64_t micros() override;
   bool receive(fw::Frame& out) override;  // the next complete frame, if one has arrived
-  bool transmit(const fw::Frame& f) override;
+  bool transmit(const fw::Frame& f) override;  // binary: held for the packet flush() sends
+  void flush();                                 // sends what transmit() held: call before sleeping
   std::uint32_t cycles() override;
   std::uint32_t cyclesPerMicrosecond() override;
   Framing framing() const { return framing_; }
@@ -27,6 +29,7 @@ class UsartLinkHal final : public fw::Hal {
   Framing framing_ = Framing::Unknown;
   SlcanDecoder slcan_;
   CobsDecoder cobs_;
+  CobsPacker packet_;  // the frames transmitted since the last flush, binary framing
 };
 
 }  // namespace stm32
