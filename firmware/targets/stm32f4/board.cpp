@@ -11,22 +11,35 @@ auto& kSysTickCtrl = reg<0xE000E010>();
 auto& kSysTickLoad = reg<0xE000E014>();
 auto& kSysTickVal = reg<0xE000E018>();
 auto& kDemcr = reg<0xE000EDFC>();
-auto& kIcsr = reg<0xE000ED04>();
 auto& kDwtCtrl = reg<0xE0001000>();
 auto& kDwtCyccnt = reg<0xE0001004>();
 
-constexpr std::uint32_t kTicksPerMs = kCoreHz / 1000;
-constexpr std::uint32_t kSysTickOn = 0x7, kSysTickOff = 0x6;  // processor clock, interrupt, ENABLE
+// SysTick free-running from its 24-bit reload, without its interrupt: an interrupt landing inside
+// a measured span would add its cycles there or not, as the host's timing of the bytes decides,
+// and LOOP_TIMING would then differ run to run.
+constexpr std::uint32_t kReload = 0xFFFFFF;
+constexpr std::uint32_t kSysTickOn = 0x5, kSysTickOff = 0x4;  // processor clock, no interrupt, ENABLE
 constexpr std::uint32_t kPaint = 0xA5A5A5A5u;
 
-volatile std::uint32_t g_millis = 0;
 CycleSource g_source = CycleSource::SysTick;
+std::uint64_t g_counted = 0;        // SysTick counts to g_last, summed (the counter runs down)
+std::uint32_t g_last = kReload;
+
+// SysTick counts since start, from the main loop only. A wrap between two reads is taken as one:
+// reads must come less than 2^24 cycles (100 ms) of running apart, which the 5 ms control cycle
+// and the self-test's kernels, each well under that, keep.
+std::uint64_t sysTickCounts() {
+  const std::uint32_t val = kSysTickVal;
+  g_counted += (g_last - val) & kReload;
+  g_last = val;
+  return g_counted;
+}
 
 }  // namespace
 
 void startSysTick() {
-  kSysTickLoad = kTicksPerMs - 1;
-  kSysTickVal = 0;
+  kSysTickLoad = kReload;
+  kSysTickVal = 0;  // reloads at once
   kSysTickCtrl = kSysTickOn;
   kDemcr = kDemcr | (1u << 24);  // TRCENA: the DWT on
   kDwtCyccnt = 0;
@@ -36,32 +49,11 @@ void startSysTick() {
   g_source = kDwtCyccnt != before ? CycleSource::Dwt : CycleSource::SysTick;
 }
 
-std::uint32_t millis() { return g_millis; }
-
-// Milliseconds and SysTick counts into the current one, read together: with interrupts off, a
-// reload whose interrupt is still pending (ICSR.PENDSTSET) counts as the millisecond it begins.
-struct Now {
-  std::uint32_t ms, into;  // counts since that millisecond began
-};
-Now now() {
-  asm volatile("cpsid i" ::: "memory");
-  std::uint32_t ms = g_millis;
-  const std::uint32_t val = kSysTickVal;
-  const bool pending = (kIcsr & (1u << 26)) != 0;
-  asm volatile("cpsie i" ::: "memory");
-  if (pending && val > kTicksPerMs / 2) ++ms;
-  return {ms, kTicksPerMs - 1 - val};
-}
-
-std::uint64_t micros() {
-  const Now n = now();
-  return std::uint64_t{n.ms} * 1000 + n.into / (kTicksPerMs / 1000);
-}
+std::uint64_t micros() { return sysTickCounts() / (kCoreHz / 1000000); }
 
 std::uint32_t cycles() {
   if (g_source == CycleSource::Dwt) return kDwtCyccnt;
-  const Now n = now();
-  return n.ms * kTicksPerMs + n.into;
+  return static_cast<std::uint32_t>(sysTickCounts());
 }
 
 CycleSource cycleSource() { return g_source; }
@@ -83,5 +75,3 @@ void sleepUntil(bool (*ready)()) {
 }
 
 }  // namespace stm32
-
-extern "C" void SysTick_Handler() { stm32::g_millis = stm32::g_millis + 1; }

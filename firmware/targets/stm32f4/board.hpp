@@ -1,8 +1,9 @@
 #pragma once
 // The STM32F407's core peripherals the firmware uses, as QEMU's netduinoplus2 models them:
-// SysTick (the 1 ms time base), the cycle counter (DWT_CYCCNT where it counts, else SysTick's
-// down-counter: cycles() says which) and the stack's high-water mark by painting. No clock
-// set-up: QEMU's RCC is a stub whose ready bits never rise, so the core runs at its reset clock.
+// SysTick (the time base: its 24-bit down-counter, no interrupt), the cycle counter (DWT_CYCCNT
+// where it counts, else SysTick: cycleSource() says which) and the stack's high-water mark by
+// painting. No clock set-up: QEMU's RCC is a stub whose ready bits never rise, so the core runs
+// at its reset clock.
 
 #include <cstdint>
 
@@ -12,9 +13,8 @@ inline constexpr std::uint32_t kCoreHz = 168000000;  // the F407 at full speed (
 
 enum class CycleSource : std::uint8_t { Dwt, SysTick };
 
-void startSysTick();                // 1 ms interrupts; millis() counts them
-std::uint32_t millis();
-std::uint64_t micros();             // from millis() and SysTick's down-counter
+void startSysTick();                // free-running at the core clock, no interrupt
+std::uint64_t micros();             // from SysTick's counts (main loop only, as cycles())
 std::uint32_t cycles();             // free-running, wraps at 32 bits
 CycleSource cycleSource();          // which counter cycles() reads (decided by startSysTick)
 std::uint32_t stackHighWater();     // bytes of stack ever used (painted at reset)
@@ -22,8 +22,8 @@ std::uint32_t stackHighWater();     // bytes of stack ever used (painted at rese
 // Sleeps (WFI) until an interrupt, unless `ready()` already holds; checked with interrupts masked,
 // so a byte arriving between the check and the WFI still wakes it. SysTick is paused across the
 // sleep: under QEMU's `-icount sleep=off` a pending SysTick makes an idle guest's clock jump to
-// it at once, so a sleeping guest would run its SysTick interrupts back to back and hold up the
-// USART's bytes (BENCHMARKS.md, "Under QEMU"). Only a lockstep firmware, whose time comes from
+// it at once (SysTick's reload, even without its interrupt), so a sleeping guest would spin
+// through them and hold up the USART's bytes (BENCHMARKS.md, "Under QEMU"). Only a lockstep firmware, whose time comes from
 // SYNC, may sleep so: the time stands still while it sleeps, and cycles() (where it reads
 // SysTick) counts the cycles awake, which is what a loop's budget measures.
 void sleepUntil(bool (*ready)());

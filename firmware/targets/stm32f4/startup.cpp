@@ -16,7 +16,6 @@ int main();
 void Reset_Handler();
 void Fault_Handler();
 void Default_Handler();
-void SysTick_Handler();
 void USART1_IRQHandler() __attribute__((weak, alias("Default_Handler")));
 }
 
@@ -35,7 +34,6 @@ constexpr VectorTable makeTable() {
   for (auto& h : t.handlers) h = Default_Handler;
   t.handlers[0] = Reset_Handler;
   for (int i = 1; i <= 5; ++i) t.handlers[i] = Fault_Handler;  // NMI, HardFault, MemManage, BusFault, UsageFault
-  t.handlers[14] = SysTick_Handler;
   t.handlers[15 + kUsart1Irq] = USART1_IRQHandler;
   return t;
 }
