@@ -1,8 +1,10 @@
 // The firmware's own loop timing (LOOP_TIMING): its maximum loop time and its overrun count
-// against their budgets.
+// against their budgets. What its kernels cost (KERNEL_TIMING: the Kalman filters, the NN-PID) is
+// reported beside them, in the firmware's cycle counts, and not budgeted.
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <optional>
 #include <string>
 
 #include "bench/checks/loop_time_check.hpp"
@@ -21,6 +23,7 @@ class LoopTimeCheck final : public Check {
 
   void observe(const Observation& o) override {
     for (const DecodedFrame& d : o.from_firmware) {
+      if (const auto k = d.as<fwif::views::KernelTiming>()) kernels_ = k;
       const auto timing = d.as<fwif::views::LoopTiming>();
       if (!timing) continue;
       ++reports_;
@@ -47,6 +50,13 @@ class LoopTimeCheck final : public Check {
                   reports_ > 0 && peak_ == 0 ? " (not judged in lockstep: every loop took 0 us of simulated time)" : "");
     r_.summary = b;
     r_.metrics = {{"max_us", peak_}, {"overruns", overruns_}};
+    if (kernels_) {
+      std::snprintf(b, sizeof b, "; kernels at most (reported, not budgeted): Kalman %.0f, NN-PID %.0f cycles",
+                    kernels_->kalman_max, kernels_->network_max);
+      r_.summary += b;
+      r_.metrics["kalman_max_cycles"] = kernels_->kalman_max;
+      r_.metrics["network_max_cycles"] = kernels_->network_max;
+    }
     return r_;
   }
 
@@ -58,6 +68,7 @@ class LoopTimeCheck final : public Check {
   int ceiling_us_;  // us, MaxLoopUs's largest value in the firmware's DBC
   CheckResult r_;
   int reports_ = 0, peak_ = 0, overruns_ = 0;
+  std::optional<fwif::views::KernelTiming> kernels_;  // the latest KERNEL_TIMING
   bool slow_flagged_ = false, overrun_flagged_ = false;
 };
 

@@ -21,7 +21,7 @@ Firmware::Firmware(const RobotConfig& config, Hal& hal)
       estimator_(config.nav, config.drive),
       locator_(config.camera, config.storage.ball_radius),
       track_(config.storage),
-      mission_(c_, map_, track_, ga_scratch_) {}
+      mission_(c_, map_, track_, ga_scratch_, hal) {}
 
 void Firmware::handle(const Frame& f, std::uint64_t now_us) {
   ++counters_.frames;
@@ -174,7 +174,9 @@ void Firmware::startEstimatorWhenReady(std::uint64_t now_us) {
 void Firmware::cycle(std::uint64_t now_us) {
   const std::uint32_t start = hal_.cycles();
   startEstimatorWhenReady(now_us);
+  const std::uint32_t kalman_start = hal_.cycles();
   estimator_.cycle(now_us);
+  kalman_.add(hal_.cycles() - kalman_start);
   history_[history_next_] = {now_us, estimator_.position(), estimator_.yaw()};
   history_next_ = (history_next_ + 1) % kPoseHistory;
   if (history_size_ < kPoseHistory) ++history_size_;
@@ -231,7 +233,14 @@ void Firmware::sendOutputs(const MissionOutputs& out, std::uint64_t now_us) {
     s.flags = mission_.flags();
     send(msg::pack(s));
   }
-  if (slot == 13) send(msg::pack(timing_));
+  if (slot == 13) {
+    send(msg::pack(timing_));
+    const KernelCost& network = mission_.networkCost();
+    send(msg::pack(msg::KernelTiming{.kalman_last_cycles = saturate16(kalman_.last),
+                                     .kalman_max_cycles = saturate16(kalman_.max),
+                                     .network_last_cycles = saturate16(network.last),
+                                     .network_max_cycles = saturate16(network.max)}));
+  }
 }
 
 void Firmware::sendMapEntry(std::uint64_t now_us) {

@@ -98,6 +98,7 @@ class Firmware {
   std::uint8_t wheel_counter_ = 0, mech_counter_ = 0, heartbeat_ = 0;
   int map_cursor_ = 0;  // the map entry the next MAP_BALL reports
   msg::LoopTiming timing_;
+  KernelCost kalman_;  // estimator_.cycle(): both position axes' Kalman filters and the heading's
   FirmwareCounters counters_;
 };
 

@@ -28,7 +28,9 @@ Motion Guidance::toward(Point target, Point pos, float yaw, float speed) {
   const Point r = toRobotFrame(target, pos, yaw);
   bearing_ = paperBearing(r.x, r.y);
   // The controller's ω is clockwise-positive like the bearing (eq. 5); the plant's is not.
+  const std::uint32_t start = clock_.cycles();
   const float omega_cw = pid_.update(bearing_);
+  network_.add(clock_.cycles() - start);
   const float range = std::hypot(r.x, r.y);
   float v = range < m_.approach_distance ? m_.approach_speed : speed;
   if (v > speed) v = speed;

@@ -7,6 +7,7 @@
 
 #include "firmware/core/config.hpp"
 #include "firmware/core/geometry.hpp"
+#include "firmware/core/hal.hpp"
 #include "firmware/core/nn_pid.hpp"
 
 namespace fw {
@@ -27,8 +28,8 @@ Motion limitRate(Motion target, Motion last, float dt, const DriveConfig& drive)
 
 class Guidance {
  public:
-  Guidance(const MissionConfig& mission, const NnPidDef& pid, const NnPidWeights& weights)
-      : m_(mission), pid_(pid, weights) {}
+  Guidance(const MissionConfig& mission, const NnPidDef& pid, const NnPidWeights& weights, CycleCounter& clock)
+      : m_(mission), pid_(pid, weights), clock_(clock) {}
 
   // Towards `target` from the pose (pos, yaw) at up to `speed` m/s.
   Motion toward(Point target, Point pos, float yaw, float speed);
@@ -36,10 +37,13 @@ class Guidance {
   // the rate limit still holds.
   void retarget() { pid_.retarget(); }
   float lastBearing() const { return bearing_; }  // rad, clockwise-positive
+  const KernelCost& networkCost() const { return network_; }  // each NN-PID evaluation
 
  private:
   MissionConfig m_;
   NnPid pid_;
+  CycleCounter& clock_;
+  KernelCost network_;
   float bearing_ = 0.0f;
 };
 

@@ -22,13 +22,13 @@ MissionOutputs collecting(Motion m) {
 
 }  // namespace
 
-Mission::Mission(const RobotConfig& config, BallMap& map, TrackMonitor& track, GaScratch& scratch)
+Mission::Mission(const RobotConfig& config, BallMap& map, TrackMonitor& track, GaScratch& scratch, CycleCounter& clock)
     : c_(config),
       map_(map),
       track_(track),
       ga_(scratch),
       rng_(config.mission.plan_seed),
-      guidance_(config.mission, config.pid, trainedNnPidWeights()) {}
+      guidance_(config.mission, config.pid, trainedNnPidWeights(), clock) {}
 
 int Mission::ballsStored() const {
   const int in_track = track_.ballsInTrack();

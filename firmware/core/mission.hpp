@@ -46,7 +46,8 @@ enum MissionFlag : std::uint8_t {
 
 class Mission {
  public:
-  Mission(const RobotConfig& config, BallMap& map, TrackMonitor& track, GaScratch& scratch);
+  // `clock` times the NN-PID's evaluations (networkCost()).
+  Mission(const RobotConfig& config, BallMap& map, TrackMonitor& track, GaScratch& scratch, CycleCounter& clock);
 
   MissionOutputs update(const MissionInputs& in);
 
@@ -63,6 +64,7 @@ class Mission {
   // The current trip's planned length (m), origin → balls → origin; 0 before the first plan.
   float plannedTripLength() const { return trip_length_; }
   std::uint32_t targetId() const { return trip_pos_ < trip_n_ ? trip_ids_[trip_pos_] : 0; }
+  const KernelCost& networkCost() const { return guidance_.networkCost(); }
 
  private:
   void enter(msg::State s, std::uint64_t now_us);

@@ -60,6 +60,7 @@ struct Feed {
       if (t.count() % 100000 == 0) {
         add(Group::FwState, {4, static_cast<double>(beat++ % 256), 0, 0, 0, 0});
         add(Group::LoopTiming, {3, 40, 0, 0});
+        add(Group::KernelTiming, {150, 160, 2100, 2200});
       }
       at(c, t, t.count() % 2000 == 0 ? 1 : 0);
     }

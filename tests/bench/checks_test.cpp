@@ -195,6 +195,22 @@ TEST(Checks, LoopTimeReportsAMaximumAtTheSignalsLimitAsAtLeastThat) {
   EXPECT_NE(r.summary.find("max loop >=65535 us"), std::string::npos) << r.summary;
 }
 
+TEST(Checks, LoopTimeReportsTheKernelsLatestMaximaWithoutJudgingThem) {
+  Feed f;
+  auto c = makeCheck(LoopTimeCheckDef{}, f.context());
+  f.add(Group::LoopTiming, {100, 400, 0, 10});
+  f.add(Group::KernelTiming, {900, 950, 2100, 2150});
+  f.at(*c, SimTime::ms(100));
+  f.add(Group::KernelTiming, {900, 960, 0, 60000});  // a kernel far over any loop: still passes
+  f.at(*c, SimTime::ms(200));
+  const CheckResult r = c->finish(SimTime::ms(200), false);
+  EXPECT_TRUE(r.passed) << r.summary;
+  EXPECT_NE(r.summary.find("Kalman 960, NN-PID 60000 cycles"), std::string::npos) << r.summary;
+  EXPECT_NE(r.summary.find("not budgeted"), std::string::npos) << r.summary;
+  EXPECT_EQ(r.metrics.at("kalman_max_cycles"), 960.0);
+  EXPECT_EQ(r.metrics.at("network_max_cycles"), 60000.0);
+}
+
 TEST(Checks, MissionMeasuresTheRouteInCollectionOrderAndTheTimeLimit) {
   Feed f;
   MissionCheckDef def;

@@ -157,7 +157,7 @@ TEST(Firmware, SendsEveryBallMapEntryInTurnWithItsPositionSightingsAndConfirmati
   }
 }
 
-TEST(Firmware, HeartbeatCountsAndLoopTimingReportsTheMeasuredCycle) {
+TEST(Firmware, HeartbeatCountsAndLoopAndKernelTimingReportTheMeasuredCycle) {
   QueueHal hal;
   Firmware fw(RobotConfig{}, hal);
   LockstepLoop loop(hal);
@@ -167,16 +167,26 @@ TEST(Firmware, HeartbeatCountsAndLoopTimingReportsTheMeasuredCycle) {
   }
   std::vector<int> beats;
   msg::LoopTiming timing;
+  msg::KernelTiming kernels;
+  int kernel_reports = 0;
   for (const Frame& f : hal.tx) {
     msg::FwState s;
     if (msg::parse(f, s)) beats.push_back(s.heartbeat);
     msg::parse(f, timing);
+    if (msg::parse(f, kernels)) ++kernel_reports;
   }
   ASSERT_EQ(beats.size(), 5u);
   for (std::size_t i = 0; i < beats.size(); ++i) EXPECT_EQ(beats[i], static_cast<int>(i));
-  EXPECT_EQ(timing.last_loop_us, 1);  // two counter reads 1.5 µs apart, truncated
+  // Counter reads come 1.5 µs apart: the loop spans three of those steps (the Kalman step's two
+  // reads lie inside it), 4.5 µs truncated; the Kalman step one. Nothing steered yet (Scan).
+  EXPECT_EQ(timing.last_loop_us, 4);
   EXPECT_EQ(timing.overruns, 0);
   EXPECT_GT(timing.cycle_count, 0);
+  EXPECT_EQ(kernel_reports, 5);  // with each LOOP_TIMING, every 100 ms
+  EXPECT_EQ(kernels.kalman_last_cycles, 1500);
+  EXPECT_EQ(kernels.kalman_max_cycles, 1500);
+  EXPECT_EQ(kernels.network_last_cycles, 0);
+  EXPECT_EQ(kernels.network_max_cycles, 0);
 }
 
 TEST(Firmware, HandlesInputsSentBeforeASyncAsArrivedAtItsTime) {

@@ -78,7 +78,7 @@ const GeneratedCodec* checkedCodec(const Message& msg) {
 }
 
 TEST(FirmwareMessages, EveryDbcMessageHasAFirmwareCounterpartWithItsSignals) {
-  ASSERT_EQ(dbc().messages.size(), 21u);
+  ASSERT_EQ(dbc().messages.size(), 22u);
   for (const Message& msg : dbc().messages) EXPECT_NE(checkedCodec(msg), nullptr) << msg.name;
   EXPECT_EQ(codecs().size(), dbc().messages.size());
 }

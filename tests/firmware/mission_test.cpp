@@ -10,6 +10,15 @@
 namespace fw {
 namespace {
 
+// A cycle counter that advances by a fixed step at each read: a kernel timed between two reads
+// costs exactly one step.
+struct SteppingClock final : CycleCounter {
+  static constexpr std::uint32_t kStep = 100;
+  std::uint32_t now = 0;
+  std::uint32_t cycles() override { return now += kStep; }
+  std::uint32_t cyclesPerMicrosecond() override { return 1; }
+};
+
 // The mission on an ideal robot: the commanded motion is integrated exactly, balls the mission
 // collects from its map go into a track whose lasers read what a real track would, and the feed
 // rod serves one ball per 0.5 s while the serve wheel turns.
@@ -18,6 +27,7 @@ struct Rig {
   BallMap map;
   std::unique_ptr<TrackMonitor> track;
   std::unique_ptr<GaScratch> ga = std::make_unique<GaScratch>();
+  SteppingClock clock;
   std::unique_ptr<Mission> mission;
   Point pos;
   float yaw = 0.5f * kPi;
@@ -33,7 +43,7 @@ struct Rig {
 
   explicit Rig(RobotConfig config) : c(config) {
     track = std::make_unique<TrackMonitor>(c.storage);
-    mission = std::make_unique<Mission>(c, map, *track, *ga);
+    mission = std::make_unique<Mission>(c, map, *track, *ga, clock);
   }
   void addBalls(std::initializer_list<Point> balls) {
     for (int k = 0; k < 3; ++k) {
@@ -96,6 +106,16 @@ TEST(Mission, ScansPlansAndCollectsTheKnownBalls) {
   EXPECT_GT(rig.mission->plannedTripLength(), 0.0f);
   ASSERT_TRUE(rig.runUntil(msg::State::Return, 60.0));
   EXPECT_EQ(rig.map.collected(), 3);
+}
+
+TEST(Mission, TimesEachNnPidEvaluationWithItsClock) {
+  Rig rig(noExploring());
+  rig.addBalls({{1.0f, 1.5f}});
+  EXPECT_EQ(rig.mission->networkCost().max, 0u);  // nothing steered yet
+  ASSERT_TRUE(rig.runUntil(msg::State::Collect, 10.0 + planSeconds(rig.c)));
+  rig.step();  // steers towards the ball
+  EXPECT_EQ(rig.mission->networkCost().last, SteppingClock::kStep);
+  EXPECT_EQ(rig.mission->networkCost().max, SteppingClock::kStep);
 }
 
 TEST(Mission, ServesExactlyWhenFullAndOnlyAtTheClearingPoint) {

@@ -11,7 +11,7 @@ TEST(DbcParser, ReadsTheRobotCatalogue) {
   const Dbc dbc = parseDbc(robotDbcText(), "robot.dbc");
   EXPECT_EQ(dbc.version, "hilbench robot catalogue 1");
   EXPECT_EQ(dbc.nodes, (std::vector<std::string>{"Bench", "Firmware"}));
-  EXPECT_EQ(dbc.messages.size(), 21u);
+  EXPECT_EQ(dbc.messages.size(), 22u);
   const Message* sync = dbc.find("SYNC");
   ASSERT_NE(sync, nullptr);
   EXPECT_EQ(sync->id, 16u);

@@ -21,15 +21,30 @@ constexpr std::uint32_t kReload = 0xFFFFFF;
 constexpr std::uint32_t kSysTickOn = 0x5, kSysTickOff = 0x4;  // processor clock, no interrupt, ENABLE
 constexpr std::uint32_t kPaint = 0xA5A5A5A5u;
 
-CycleSource g_source = CycleSource::SysTick;
-std::uint64_t g_counted = 0;        // SysTick counts to g_last, summed (the counter runs down)
-std::uint32_t g_last = kReload;
+constexpr std::uint32_t kPeriod = kReload + 1;  // counts from one reload to the next
 
-// SysTick counts since start, from the main loop only. A wrap between two reads is taken as one:
+CycleSource g_source = CycleSource::SysTick;
+bool g_ticking = false;             // SysTick counting: from startSysTick, or the first read after holdTime
+std::uint64_t g_counted = 0;        // SysTick counts to g_last, summed (the counter runs down)
+std::uint32_t g_last = kPeriod;     // the last value read, 0 read as kPeriod (the reload to come)
+
+// Starts SysTick from a cleared counter (it reloads at its next count). Cleared, not resumed:
+// QEMU's counter takes its phase, to a fraction of a count, from the moment it starts and the count
+// it starts from, so a cleared start leaves nothing of what came before in the counts that follow.
+void startCounting() {
+  kSysTickVal = 0;
+  kSysTickCtrl = kSysTickOn;
+  g_last = kPeriod;
+  g_ticking = true;
+}
+
+// SysTick counts, summed, from the main loop only. A wrap between two reads is taken as one:
 // reads must come less than 2^24 cycles (100 ms) of running apart, which the 5 ms control cycle
 // and the self-test's kernels, each well under that, keep.
 std::uint64_t sysTickCounts() {
-  const std::uint32_t val = kSysTickVal;
+  if (!g_ticking) startCounting();
+  const std::uint32_t raw = kSysTickVal;
+  const std::uint32_t val = raw == 0 ? kPeriod : raw;
   g_counted += (g_last - val) & kReload;
   g_last = val;
   return g_counted;
@@ -39,8 +54,7 @@ std::uint64_t sysTickCounts() {
 
 void startSysTick() {
   kSysTickLoad = kReload;
-  kSysTickVal = 0;  // reloads at once
-  kSysTickCtrl = kSysTickOn;
+  startCounting();
   kDemcr = kDemcr | (1u << 24);  // TRCENA: the DWT on
   kDwtCyccnt = 0;
   kDwtCtrl = kDwtCtrl | 1u;  // CYCCNTENA
@@ -64,13 +78,15 @@ std::uint32_t stackHighWater() {
   return static_cast<std::uint32_t>(reinterpret_cast<std::uintptr_t>(&_estack) - reinterpret_cast<std::uintptr_t>(p));
 }
 
+void holdTime() {
+  if (g_ticking) kSysTickCtrl = kSysTickOff;  // until the next read of the time starts it afresh
+  g_ticking = false;
+}
+
 void sleepUntil(bool (*ready)()) {
+  holdTime();
   asm volatile("cpsid i" ::: "memory");
-  if (!ready()) {
-    kSysTickCtrl = kSysTickOff;  // the count holds
-    asm volatile("dsb\n wfi" ::: "memory");  // a pending interrupt wakes it even while masked
-    kSysTickCtrl = kSysTickOn;
-  }
+  if (!ready()) asm volatile("dsb\n wfi" ::: "memory");  // a pending interrupt wakes it even while masked
   asm volatile("cpsie i" ::: "memory");  // the interrupt that woke it runs now
 }
 

@@ -26,6 +26,7 @@ int main() {
   fw::LockstepLoop loop(g_hal);  // latched delivery, declared before the first STEP_DONE
   for (;;) {
     if (loop.poll(*core) == 0) {
+      stm32::holdTime();  // before the answer: nothing after it counts in the next cycle's times
       g_hal.flush();  // the step's answer, STEP_DONE last, as one packet
       stm32::sleepUntil(stm32::usartHasData);  // until the next byte
     }

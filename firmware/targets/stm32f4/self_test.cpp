@@ -64,13 +64,13 @@ int inputsAt(std::uint64_t t, const fw::RobotConfig& c, fw::Frame (&out)[4]) {
   return n;
 }
 
-// What one run sent, STEP_DONE and LOOP_TIMING left out, folded into a checksum and counted.
+// What one run sent, STEP_DONE, LOOP_TIMING and KERNEL_TIMING left out, folded into a checksum and counted.
 struct Outcome {
   std::uint32_t checksum = 2166136261u;
   int frames = 0, wheel = 0, fw_state = 0;
   void add(const fw::Frame& f) {
-    // LOOP_TIMING carries measured cycle counts, which differ run to run outside -icount.
-    if (f.id == fw::msg::StepDone::kId || f.id == fw::msg::LoopTiming::kId) return;
+    // LOOP_TIMING and KERNEL_TIMING carry measured cycle counts, which differ run to run outside -icount.
+    if (f.id == fw::msg::StepDone::kId || f.id == fw::msg::LoopTiming::kId || f.id == fw::msg::KernelTiming::kId) return;
     ++frames;
     wheel += f.id == fw::msg::WheelCmd::kId;
     fw_state += f.id == fw::msg::FwState::kId;
