@@ -3,7 +3,7 @@
 // frame records and a CRC-16, COBS-encoded and ended by a 0 byte. A record is a 2-byte header
 // (11-bit id, length code, long-form flag) and the data; the long form adds flags and a 32-bit id
 // for extended, remote and FD frames. Pure byte handling; CobsTransport moves it over a line.
-// The firmware's side (firmware/targets/stm32f4/cobs_link.cpp) is written apart, against the
+// The firmware's side (firmware/targets/stm32f4/link_codecs.cpp) is written apart, against the
 // same document: the two check each other.
 
 #include <cstddef>

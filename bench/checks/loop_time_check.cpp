@@ -1,10 +1,10 @@
 // The firmware's own loop timing (LOOP_TIMING): its maximum loop time and its overrun count
-// against their budgets. What its kernels cost (KERNEL_TIMING: the Kalman filters, the NN-PID) is
-// reported beside them, in the firmware's cycle counts, and not budgeted.
+// against their budgets. What its kernels cost (KERNEL_TIMING: the estimator's step with its Kalman
+// filters, the NN-PID) is reported beside them, in the firmware's cycle counts, and not budgeted.
 #include <cmath>
 #include <cstdio>
 #include <limits>
-#include <optional>
+#include <algorithm>
 #include <string>
 
 #include "bench/checks/loop_time_check.hpp"
@@ -23,7 +23,11 @@ class LoopTimeCheck final : public Check {
 
   void observe(const Observation& o) override {
     for (const DecodedFrame& d : o.from_firmware) {
-      if (const auto k = d.as<fwif::views::KernelTiming>()) kernels_ = k;
+      if (const auto k = d.as<fwif::views::KernelTiming>()) {  // the most over all reports: a reset starts them at 0
+        ++kernel_reports_;
+        estimator_peak_ = std::max(estimator_peak_, k->estimator_max);
+        network_peak_ = std::max(network_peak_, k->network_max);
+      }
       const auto timing = d.as<fwif::views::LoopTiming>();
       if (!timing) continue;
       ++reports_;
@@ -50,12 +54,15 @@ class LoopTimeCheck final : public Check {
                   reports_ > 0 && peak_ == 0 ? " (not judged in lockstep: every loop took 0 us of simulated time)" : "");
     r_.summary = b;
     r_.metrics = {{"max_us", peak_}, {"overruns", overruns_}};
-    if (kernels_) {
-      std::snprintf(b, sizeof b, "; kernels at most (reported, not budgeted): Kalman %.0f, NN-PID %.0f cycles",
-                    kernels_->kalman_max, kernels_->network_max);
+    if (kernel_reports_ > 0) {
+      if (estimator_peak_ == 0 && network_peak_ == 0)
+        std::snprintf(b, sizeof b, "; kernels not measured in lockstep (0 cycles)");
+      else
+        std::snprintf(b, sizeof b, "; kernels at most (reported, not budgeted): estimator %.0f, NN-PID %.0f cycles",
+                      estimator_peak_, network_peak_);
       r_.summary += b;
-      r_.metrics["kalman_max_cycles"] = kernels_->kalman_max;
-      r_.metrics["network_max_cycles"] = kernels_->network_max;
+      r_.metrics["estimator_max_cycles"] = estimator_peak_;
+      r_.metrics["network_max_cycles"] = network_peak_;
     }
     return r_;
   }
@@ -68,7 +75,8 @@ class LoopTimeCheck final : public Check {
   int ceiling_us_;  // us, MaxLoopUs's largest value in the firmware's DBC
   CheckResult r_;
   int reports_ = 0, peak_ = 0, overruns_ = 0;
-  std::optional<fwif::views::KernelTiming> kernels_;  // the latest KERNEL_TIMING
+  int kernel_reports_ = 0;
+  double estimator_peak_ = 0, network_peak_ = 0;  // cycles, KERNEL_TIMING's maxima over all reports
   bool slow_flagged_ = false, overrun_flagged_ = false;
 };
 

@@ -174,9 +174,9 @@ void Firmware::startEstimatorWhenReady(std::uint64_t now_us) {
 void Firmware::cycle(std::uint64_t now_us) {
   const std::uint32_t start = hal_.cycles();
   startEstimatorWhenReady(now_us);
-  const std::uint32_t kalman_start = hal_.cycles();
+  const std::uint32_t estimator_start = hal_.cycles();
   estimator_.cycle(now_us);
-  kalman_.add(hal_.cycles() - kalman_start);
+  estimator_cost_.add(hal_.cycles() - estimator_start);
   history_[history_next_] = {now_us, estimator_.position(), estimator_.yaw()};
   history_next_ = (history_next_ + 1) % kPoseHistory;
   if (history_size_ < kPoseHistory) ++history_size_;
@@ -236,8 +236,8 @@ void Firmware::sendOutputs(const MissionOutputs& out, std::uint64_t now_us) {
   if (slot == 13) {
     send(msg::pack(timing_));
     const KernelCost& network = mission_.networkCost();
-    send(msg::pack(msg::KernelTiming{.kalman_last_cycles = saturate16(kalman_.last),
-                                     .kalman_max_cycles = saturate16(kalman_.max),
+    send(msg::pack(msg::KernelTiming{.estimator_last_cycles = saturate16(estimator_cost_.last),
+                                     .estimator_max_cycles = saturate16(estimator_cost_.max),
                                      .network_last_cycles = saturate16(network.last),
                                      .network_max_cycles = saturate16(network.max)}));
   }

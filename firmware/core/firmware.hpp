@@ -1,8 +1,8 @@
 #pragma once
 // The reference firmware: inputs as frames, a 5 ms control cycle (estimator → ball map →
 // mission → wheel and mechanism commands), outputs as frames at the catalogue's cycle times
-// (WHEEL_CMD every cycle; MECH_CMD and POSE_EST every 20 ms; FW_STATE and LOOP_TIMING every
-// 100 ms, staggered so no cycle sends them all; MAP_BALL, one ball-map entry in turn, with each
+// (WHEEL_CMD every cycle; MECH_CMD and POSE_EST every 20 ms; FW_STATE, LOOP_TIMING and
+// KERNEL_TIMING every 100 ms, staggered so no cycle sends them all; MAP_BALL, one ball-map entry in turn, with each
 // POSE_EST). Time is passed in: the target's loop (lockstep or free-running, run_loops.hpp)
 // says when each frame arrived and what time it is.
 // All memory is inside the object (about 30 KB, mostly the GA's scratch); a target allocates
@@ -98,7 +98,7 @@ class Firmware {
   std::uint8_t wheel_counter_ = 0, mech_counter_ = 0, heartbeat_ = 0;
   int map_cursor_ = 0;  // the map entry the next MAP_BALL reports
   msg::LoopTiming timing_;
-  KernelCost kalman_;  // estimator_.cycle(): both position axes' Kalman filters and the heading's
+  KernelCost estimator_cost_;  // estimator_.cycle(): the position axes' Kalman filters and the heading's
   FirmwareCounters counters_;
 };
 

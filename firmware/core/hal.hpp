@@ -12,7 +12,7 @@ namespace fw {
 // The cycle counter alone: what a part of the core that times its own kernel needs.
 class CycleCounter {
  public:
-  virtual std::uint32_t cycles() = 0;             // free-running counter, wraps at 32 bits
+  virtual std::uint32_t cycles() = 0;             // cycles run, wraps at 32 bits; may stand still while a lockstep firmware waits
   virtual std::uint32_t cyclesPerMicrosecond() = 0;
 
  protected:

@@ -195,20 +195,30 @@ TEST(Checks, LoopTimeReportsAMaximumAtTheSignalsLimitAsAtLeastThat) {
   EXPECT_NE(r.summary.find("max loop >=65535 us"), std::string::npos) << r.summary;
 }
 
-TEST(Checks, LoopTimeReportsTheKernelsLatestMaximaWithoutJudgingThem) {
+TEST(Checks, LoopTimeReportsTheKernelsMaximaOverAllReportsWithoutJudgingThem) {
   Feed f;
   auto c = makeCheck(LoopTimeCheckDef{}, f.context());
   f.add(Group::LoopTiming, {100, 400, 0, 10});
-  f.add(Group::KernelTiming, {900, 950, 2100, 2150});
+  f.add(Group::KernelTiming, {900, 960, 2100, 2150});
   f.at(*c, SimTime::ms(100));
-  f.add(Group::KernelTiming, {900, 960, 0, 60000});  // a kernel far over any loop: still passes
-  f.at(*c, SimTime::ms(200));
+  f.add(Group::KernelTiming, {900, 950, 0, 60000});  // after a reset the firmware's maxima start again
+  f.at(*c, SimTime::ms(200));  // and a kernel far over any loop still passes: not budgeted
   const CheckResult r = c->finish(SimTime::ms(200), false);
   EXPECT_TRUE(r.passed) << r.summary;
-  EXPECT_NE(r.summary.find("Kalman 960, NN-PID 60000 cycles"), std::string::npos) << r.summary;
+  EXPECT_NE(r.summary.find("estimator 960, NN-PID 60000 cycles"), std::string::npos) << r.summary;
   EXPECT_NE(r.summary.find("not budgeted"), std::string::npos) << r.summary;
-  EXPECT_EQ(r.metrics.at("kalman_max_cycles"), 960.0);
+  EXPECT_EQ(r.metrics.at("estimator_max_cycles"), 960.0);
   EXPECT_EQ(r.metrics.at("network_max_cycles"), 60000.0);
+}
+
+TEST(Checks, LoopTimeSaysKernelsAtZeroCyclesWereNotMeasured) {
+  Feed f;
+  auto c = makeCheck(LoopTimeCheckDef{}, f.context());
+  f.add(Group::LoopTiming, {0, 0, 0, 10});
+  f.add(Group::KernelTiming, {0, 0, 0, 0});
+  f.at(*c, SimTime::ms(100));
+  const CheckResult r = c->finish(SimTime::ms(100), false);
+  EXPECT_NE(r.summary.find("kernels not measured in lockstep"), std::string::npos) << r.summary;
 }
 
 TEST(Checks, MissionMeasuresTheRouteInCollectionOrderAndTheTimeLimit) {

@@ -61,6 +61,7 @@ TEST(Firmware, SendsEachReportAtItsCatalogueCycleTime) {
   EXPECT_EQ(count[msg::PoseEst::kId], 50);      // 20 ms
   EXPECT_EQ(count[msg::FwState::kId], 10);      // 100 ms
   EXPECT_EQ(count[msg::LoopTiming::kId], 10);   // 100 ms
+  EXPECT_EQ(count[msg::KernelTiming::kId], 10); // 100 ms, with LOOP_TIMING
   EXPECT_EQ(count[msg::MapBall::kId], 50);      // 20 ms, with POSE_EST
   EXPECT_EQ(fw.cyclesRun(), 200u);
 }
@@ -177,14 +178,14 @@ TEST(Firmware, HeartbeatCountsAndLoopAndKernelTimingReportTheMeasuredCycle) {
   }
   ASSERT_EQ(beats.size(), 5u);
   for (std::size_t i = 0; i < beats.size(); ++i) EXPECT_EQ(beats[i], static_cast<int>(i));
-  // Counter reads come 1.5 µs apart: the loop spans three of those steps (the Kalman step's two
-  // reads lie inside it), 4.5 µs truncated; the Kalman step one. Nothing steered yet (Scan).
+  // Counter reads come 1.5 µs apart: the loop spans three of those steps (the estimator step's two
+  // reads lie inside it), 4.5 µs truncated; the estimator step one. Nothing steered yet (Scan).
   EXPECT_EQ(timing.last_loop_us, 4);
   EXPECT_EQ(timing.overruns, 0);
   EXPECT_GT(timing.cycle_count, 0);
   EXPECT_EQ(kernel_reports, 5);  // with each LOOP_TIMING, every 100 ms
-  EXPECT_EQ(kernels.kalman_last_cycles, 1500);
-  EXPECT_EQ(kernels.kalman_max_cycles, 1500);
+  EXPECT_EQ(kernels.estimator_last_cycles, 1500);
+  EXPECT_EQ(kernels.estimator_max_cycles, 1500);
   EXPECT_EQ(kernels.network_last_cycles, 0);
   EXPECT_EQ(kernels.network_max_cycles, 0);
 }

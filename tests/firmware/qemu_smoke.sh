@@ -5,7 +5,7 @@
 # frames.log less LOOP_TIMING and KERNEL_TIMING (the firmware's own cycle counts on the emulated core) must be
 # byte-identical to the in-process one's: the same core, built for the Cortex-M4F with newlib's
 # libm, decides the same. Every check must agree with the in-process run's but loop_time, which
-# must judge real (non-zero) loop times and pass, and report the Kalman step's cycles. With
+# must judge real (non-zero) loop times and pass, and report the estimator step's cycles. With
 # REPEAT=1 QEMU runs twice and the two frames.log must be byte-identical, the cycle counts
 # included (-icount: they repeat). With REQUIRE_PASS=1 the QEMU run's verdict must be pass and
 # the NN-PID's cycles reported (a whole run steers).
@@ -50,7 +50,7 @@ assert verdicts(r) == verdicts(ref), f"checks differ: QEMU {verdicts(r)}, in-pro
 loop = next(c for c in r["checks"] if c["name"] == "loop_time")
 assert r["metrics"]["loop_time.max_us"] > 0, f"loop_time judged nothing: {loop['summary']}"
 assert loop["passed"], f"loop_time failed under QEMU: {loop['summary']}"
-assert r["metrics"].get("loop_time.kalman_max_cycles", 0) > 0, f"no Kalman cycles reported: {loop['summary']}"
+assert r["metrics"].get("loop_time.estimator_max_cycles", 0) > 0, f"no estimator cycles reported: {loop['summary']}"
 if os.environ.get("REQUIRE_PASS") == "1":
     assert r["verdict"] == "pass", f"verdict {r['verdict']}: {r['reason']}"
     assert r["metrics"].get("loop_time.network_max_cycles", 0) > 0, f"no NN-PID cycles reported: {loop['summary']}"

@@ -104,6 +104,37 @@ TEST(SerialFramings, TheBenchReadsTheFirmwaresBatchedPacketsAndAFullPacketRefuse
   EXPECT_EQ(got, frames);
 }
 
+TEST(SerialFramings, AFullPacketWithoutZerosIsOneRunOf254BytesAndTheBenchReadsIt) {
+  // 25 records of 10 bytes and one of 2 fill the 252 bytes of records; id 0x1FF and non-zero data
+  // put no zero in them. A data byte is sought whose CRC has none either: then COBS writes the
+  // whole packet as one run, code 0xFF, the longest there is.
+  for (int v = 1; v < 256; ++v) {
+    std::vector<CanFrame> frames;
+    stm32::CobsPacker packet;
+    for (int i = 0; i < 26; ++i) {
+      CanFrame f;
+      f.id = 0x1FF;
+      f.len = i < 25 ? 8 : 0;
+      for (int k = 0; k < f.len; ++k) f.data[k] = static_cast<std::uint8_t>(v);
+      ASSERT_TRUE(packet.add(toFirmware(f)));
+      frames.push_back(f);
+    }
+    CanFrame one_more;
+    one_more.id = 0x1FF;
+    EXPECT_FALSE(packet.add(toFirmware(one_more)));  // 252 bytes of records: full
+    std::uint8_t bytes[stm32::CobsPacker::kMaxPacket];
+    const int n = packet.finish(bytes);
+    if (bytes[0] != 0xFF) continue;  // this CRC holds a zero byte: try the next data
+    ASSERT_EQ(n, stm32::CobsPacker::kMaxPacket);  // code, 254 bytes, delimiter
+    CobsReader reader;
+    std::vector<CanFrame> got;
+    EXPECT_EQ(reader.feed(std::string(reinterpret_cast<const char*>(bytes), static_cast<std::size_t>(n)), got).bad_packets, 0u);
+    EXPECT_EQ(got, frames);
+    return;
+  }
+  FAIL() << "no data byte gives a CRC without a zero byte";
+}
+
 TEST(SerialFramings, BothMeetTheDocumentsVector) {
   fw::Frame f;
   f.id = 0x123;

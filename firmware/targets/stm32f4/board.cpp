@@ -18,15 +18,16 @@ auto& kDwtCyccnt = reg<0xE0001004>();
 // a measured span would add its cycles there or not, as the host's timing of the bytes decides,
 // and LOOP_TIMING would then differ run to run.
 constexpr std::uint32_t kReload = 0xFFFFFF;
-constexpr std::uint32_t kSysTickOn = 0x5, kSysTickOff = 0x4;  // processor clock, no interrupt, ENABLE
-constexpr std::uint32_t kPaint = 0xA5A5A5A5u;
-
 constexpr std::uint32_t kPeriod = kReload + 1;  // counts from one reload to the next
+static_assert(kPeriod == 1u << 24, "sysTickCounts masks with kReload: a power-of-two period");
+constexpr std::uint32_t kEnable = 1u << 0, kClockSource = 1u << 2;  // SysTick CTRL; TICKINT (bit 1) stays 0
+constexpr std::uint32_t kSysTickOn = kClockSource | kEnable, kSysTickOff = kClockSource;  // the processor clock
+constexpr std::uint32_t kPaint = 0xA5A5A5A5u;
 
 CycleSource g_source = CycleSource::SysTick;
 bool g_ticking = false;             // SysTick counting: from startSysTick, or the first read after holdTime
 std::uint64_t g_counted = 0;        // SysTick counts to g_last, summed (the counter runs down)
-std::uint32_t g_last = kPeriod;     // the last value read, 0 read as kPeriod (the reload to come)
+std::uint32_t g_last = kPeriod;     // the last value read; 0 read as kPeriod, the same under the mask
 
 // Starts SysTick from a cleared counter (it reloads at its next count). Cleared, not resumed:
 // QEMU's counter takes its phase, to a fraction of a count, from the moment it starts and the count

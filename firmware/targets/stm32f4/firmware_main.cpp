@@ -27,7 +27,7 @@ int main() {
   for (;;) {
     if (loop.poll(*core) == 0) {
       stm32::holdTime();  // before the answer: nothing after it counts in the next cycle's times
-      g_hal.flush();  // the step's answer, STEP_DONE last, as one packet
+      g_hal.flush();  // the step's answer, STEP_DONE last (one packet in the binary framing)
       stm32::sleepUntil(stm32::usartHasData);  // until the next byte
     }
     if (core->resetRequested()) {

@@ -178,8 +178,8 @@ int CobsPacker::finish(std::uint8_t* out) {
   if (len_ == 0) return 0;
   const std::uint16_t crc = crc16Ccitt(records_, len_);
   const std::uint8_t tail[2] = {static_cast<std::uint8_t>(crc >> 8), static_cast<std::uint8_t>(crc)};
-  // COBS: each run of non-zero bytes is preceded by its length + 1; then the delimiter. Runs
-  // never reach 254 bytes, as records and CRC hold at most 254.
+  // COBS: each run of non-zero bytes is preceded by its length + 1; then the delimiter. A run
+  // never exceeds 254 bytes (code 0xFF), as records and CRC hold at most 254.
   int m = 0, code_at = m++;
   std::uint8_t code = 1;
   for (int i = 0; i < len_ + 2; ++i) {

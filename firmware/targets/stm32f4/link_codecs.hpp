@@ -73,7 +73,7 @@ class CobsPacker {
   int len_ = 0;
 };
 inline constexpr int kCobsMaxFrame = 20;  // bytes encodeCobs writes at most (long form, 8 data)
-int encodeCobs(const fw::Frame& f, std::uint8_t* out);  // a packet of one frame
+int encodeCobs(const fw::Frame& f, std::uint8_t* out);  // a packet of one frame (the tests' reference)
 
 std::uint16_t crc16Ccitt(const std::uint8_t* bytes, int n);
 

@@ -17,6 +17,7 @@ constexpr unsigned kRing = 4096;  // bytes: a latched stop's inputs are a few hu
 volatile std::uint8_t g_ring[kRing];
 volatile unsigned g_head = 0, g_tail = 0;  // the interrupt writes tail, the main loop head
 volatile std::uint32_t g_dropped = 0;
+volatile std::uint32_t g_overruns = 0;
 
 }  // namespace
 
@@ -43,15 +44,21 @@ void usartWrite(const char* bytes, int n) {
 }
 
 std::uint32_t usartDropped() { return g_dropped; }
+std::uint32_t usartOverruns() { return g_overruns; }
 
 }  // namespace stm32
 
 // One byte an interrupt: a second byte raises it again. Under QEMU each register access takes
-// the emulator's global lock from its I/O thread, so the status register is read once.
+// the emulator's global lock from its I/O thread, so the status register is read once. An
+// overrun (a byte lost in the USART itself; QEMU never sets it) is counted, and SR then DR clears
+// it; DR then holds a byte only if RXNE was set too, so a stale one is never stored.
 extern "C" void USART1_IRQHandler() {
   using namespace stm32;
-  if ((kSr & (kRxne | kOre)) == 0) return;
-  const auto b = static_cast<std::uint8_t>(kDr);  // SR then DR: clears RXNE and an overrun
+  const std::uint32_t sr = kSr;
+  if ((sr & (kRxne | kOre)) == 0) return;
+  const auto b = static_cast<std::uint8_t>(kDr);
+  if ((sr & kOre) != 0) g_overruns = g_overruns + 1;
+  if ((sr & kRxne) == 0) return;
   if (g_tail - g_head < kRing) {
     g_ring[g_tail % kRing] = b;
     g_tail = g_tail + 1;

@@ -12,5 +12,6 @@ bool usartRead(std::uint8_t& byte); // the next received byte, if any
 bool usartHasData();                // a received byte waits in the ring
 void usartWrite(const char* bytes, int n);
 std::uint32_t usartDropped();       // bytes lost to a full ring
+std::uint32_t usartOverruns();      // bytes lost in the USART before the interrupt read them
 
 }  // namespace stm32

@@ -41,8 +41,8 @@ bool UsartLinkHal::transmit(const fw::Frame& f) {
       packet_.add(f);
     }
   } else {
-    char text[kSlcanMaxLine];
-    usartWrite(text, encodeSlcan(f, text));
+    if (lines_len_ + kSlcanMaxLine > static_cast<int>(sizeof lines_)) flush();
+    lines_len_ += encodeSlcan(f, lines_ + lines_len_);
   }
   return true;
 }
@@ -50,6 +50,8 @@ bool UsartLinkHal::transmit(const fw::Frame& f) {
 void UsartLinkHal::flush() {
   std::uint8_t bytes[CobsPacker::kMaxPacket];
   usartWrite(reinterpret_cast<const char*>(bytes), packet_.finish(bytes));
+  usartWrite(lines_, lines_len_);
+  lines_len_ = 0;
 }
 
 }  // namespace stm32
