@@ -195,15 +195,22 @@ TEST(Checks, LoopTimeReportsAMaximumAtTheSignalsLimitAsAtLeastThat) {
   EXPECT_NE(r.summary.find("max loop >=65535 us"), std::string::npos) << r.summary;
 }
 
-TEST(Checks, LoopTimeReportsTheKernelsMaximaOverAllReportsWithoutJudgingThem) {
+// loop_time over one LOOP_TIMING and then each KERNEL_TIMING report, 100 ms apart.
+CheckResult loopTimeWithKernels(const fwif::GroupValues& loop, std::initializer_list<fwif::GroupValues> kernels) {
   Feed f;
   auto c = makeCheck(LoopTimeCheckDef{}, f.context());
-  f.add(Group::LoopTiming, {100, 400, 0, 10});
-  f.add(Group::KernelTiming, {900, 960, 2100, 2150});
-  f.at(*c, SimTime::ms(100));
-  f.add(Group::KernelTiming, {900, 950, 0, 60000});  // after a reset the firmware's maxima start again
-  f.at(*c, SimTime::ms(200));  // and a kernel far over any loop still passes: not budgeted
-  const CheckResult r = c->finish(SimTime::ms(200), false);
+  f.add(Group::LoopTiming, loop);
+  SimTime t;
+  for (const fwif::GroupValues& k : kernels) {
+    f.add(Group::KernelTiming, k);
+    f.at(*c, t += SimTime::ms(100));
+  }
+  return c->finish(t, false);
+}
+
+TEST(Checks, LoopTimeReportsTheKernelsMaximaOverAllReportsWithoutJudgingThem) {
+  // After a reset the firmware's maxima start again; a kernel far over any loop still passes.
+  const CheckResult r = loopTimeWithKernels({100, 400, 0, 10}, {{900, 960, 2100, 2150}, {900, 950, 0, 60000}});
   EXPECT_TRUE(r.passed) << r.summary;
   EXPECT_NE(r.summary.find("estimator 960, NN-PID 60000 cycles"), std::string::npos) << r.summary;
   EXPECT_NE(r.summary.find("not budgeted"), std::string::npos) << r.summary;
@@ -212,12 +219,7 @@ TEST(Checks, LoopTimeReportsTheKernelsMaximaOverAllReportsWithoutJudgingThem) {
 }
 
 TEST(Checks, LoopTimeSaysKernelsAtZeroCyclesWereNotMeasured) {
-  Feed f;
-  auto c = makeCheck(LoopTimeCheckDef{}, f.context());
-  f.add(Group::LoopTiming, {0, 0, 0, 10});
-  f.add(Group::KernelTiming, {0, 0, 0, 0});
-  f.at(*c, SimTime::ms(100));
-  const CheckResult r = c->finish(SimTime::ms(100), false);
+  const CheckResult r = loopTimeWithKernels({0, 0, 0, 10}, {{0, 0, 0, 0}});
   EXPECT_NE(r.summary.find("kernels not measured in lockstep"), std::string::npos) << r.summary;
 }
 
