@@ -81,9 +81,16 @@ StepOutcome::Status LockstepBench::begin(SimTime t, std::span<const TimedFrame> 
     throw std::invalid_argument("LockstepBench: stop at " + t.str() + " is before the last one");
   batch_.clear();
   const bool mark = latched();
+  // Latched: the frames published at the stop's own time go first and unmarked, as exact delivery
+  // sends them (an unmarked frame is taken at the SYNC that follows); each earlier group follows
+  // after its TIME_MARK. In paper_16_balls.yaml half the marks go so: the encoders'.
+  if (mark)
+    for (const TimedFrame& in : inputs)
+      if (in.at == t) batch_.push_back(in.frame);
   SimTime group = SimTime::min();
   for (const TimedFrame& in : inputs) {
     if (in.at > t) throw std::invalid_argument("LockstepBench: an input published at " + in.at.str() + " sent at " + t.str());
+    if (mark && in.at == t) continue;
     if (mark && in.at != group) {
       group = in.at;
       CanFrame m;

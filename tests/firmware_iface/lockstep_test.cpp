@@ -156,7 +156,7 @@ std::vector<CanFrame> stopBatch(Transport& fw_end) {
   }
 }
 
-TEST(Lockstep, LatchedSendsATimeMarkBeforeEachGroupOfInputsAndExactNone) {
+TEST(Lockstep, LatchedSendsTheStopsOwnGroupFirstUnmarkedAndATimeMarkBeforeEachEarlierGroupAndExactNone) {
   const Catalogue cat = Catalogue::robot();
   CanFrame enc, gyro;
   cat.encode(Group::Encoders, {10, 20}, enc);
@@ -178,10 +178,10 @@ TEST(Lockstep, LatchedSendsATimeMarkBeforeEachGroupOfInputsAndExactNone) {
     }
     const std::vector<std::string> want =
         d == Delivery::Latched
-            ? std::vector<std::string>{"mark 1000", "enc", "mark 2000", "enc", "gyro", "mark 5000", "enc", "sync 5000"}
+            ? std::vector<std::string>{"enc", "mark 1000", "enc", "mark 2000", "enc", "gyro", "sync 5000"}
             : std::vector<std::string>{"enc", "enc", "gyro", "enc", "sync 5000"};
     EXPECT_EQ(sent, want);
-    EXPECT_EQ(bench.timeMarks(), d == Delivery::Latched ? 3u : 0u);
+    EXPECT_EQ(bench.timeMarks(), d == Delivery::Latched ? 2u : 0u);
   }
 }
 

@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Inside the vcan VM: a smoke run with the host firmware process attached over socketcan://vcan0,
 # while candump records the bus; the frames the bench logged must be exactly those on the bus
-# (less SYNC, STEP_DONE and TIME_MARK, which the bench's frames.log leaves out), in the same order.
+# (less SYNC, STEP_DONE and TIME_MARK, which the bench's frames.log leaves out), in the same order
+# once each stop's inputs are put in the publish-time order their marks give (latched delivery
+# sends a stop's own group first, unmarked, and each earlier group after its TIME_MARK).
 set -u
 build=$1
 out=$(mktemp -d)
@@ -26,9 +28,26 @@ ok = {c["name"]: c["passed"] for c in r["checks"]}
 assert r["lockstep"]["delivery"].startswith("latched"), f"delivery: {r['lockstep']['delivery']}"
 for name in ("commands", "cycles", "latency", "protocol"):
     assert ok[name], f"check {name} failed over SocketCAN: {[c for c in r['checks'] if c['name'] == name]}"
-logged = [l.split()[2] for l in open(f"{out}/run/frames.log") if l.strip()]
-bus = [l.split()[2] for l in open(f"{out}/candump.log") if l.strip()]
-bus = [f for f in bus if not f.startswith(("010#", "012#", "013#"))]  # SYNC, STEP_DONE, TIME_MARK
+log_lines = [l.split() for l in open(f"{out}/run/frames.log") if l.strip()]
+logged = [l[2] for l in log_lines]
+to_firmware = {l[2].split("#")[0] for l in log_lines if l[1] == "b2f"}
+def stamp(data):  # SYNC's and TIME_MARK's 40-bit time, µs, little-endian
+    return int.from_bytes(bytes.fromhex(data), "little")
+bus, stop, mark = [], [], None  # the inputs of the stop so far, with their mark's time (None: unmarked)
+for f in (l.split()[2] for l in open(f"{out}/candump.log") if l.strip()):
+    can_id, data = f.split("#")
+    if can_id == "013":    # TIME_MARK: the frames that follow were published at its time
+        mark = stamp(data)
+    elif can_id == "010":  # SYNC: the stop's inputs, unmarked ones at its own time, in time order
+        t = stamp(data)
+        bus += [g for _, g in sorted(stop, key=lambda m: t if m[0] is None else m[0])]
+        stop, mark = [], None
+    elif can_id == "012":  # STEP_DONE
+        pass
+    elif can_id in to_firmware:
+        stop.append((mark, f))
+    else:
+        bus.append(f)
 assert len(logged) > 10000, f"only {len(logged)} frames logged"
 assert logged == bus, f"frames.log and candump differ: {len(logged)} vs {len(bus)} frames; first difference at " + \
     str(next(i for i, (a, b) in enumerate(zip(logged + [None], bus + [None])) if a != b))
