@@ -1,10 +1,10 @@
 // The firmware's own loop timing (LOOP_TIMING): its maximum loop time and its overrun count
 // against their budgets. What its kernels cost (KERNEL_TIMING: the estimator's step with its Kalman
 // filters, the NN-PID) is reported beside them, in the firmware's cycle counts, and not budgeted.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
-#include <algorithm>
 #include <string>
 
 #include "bench/checks/loop_time_check.hpp"

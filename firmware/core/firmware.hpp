@@ -2,8 +2,8 @@
 // The reference firmware: inputs as frames, a 5 ms control cycle (estimator → ball map →
 // mission → wheel and mechanism commands), outputs as frames at the catalogue's cycle times
 // (WHEEL_CMD every cycle; MECH_CMD and POSE_EST every 20 ms; FW_STATE, LOOP_TIMING and
-// KERNEL_TIMING every 100 ms, staggered so no cycle sends them all; MAP_BALL, one ball-map entry in turn, with each
-// POSE_EST). Time is passed in: the target's loop (lockstep or free-running, run_loops.hpp)
+// KERNEL_TIMING every 100 ms, staggered so no cycle sends them all; MAP_BALL, one ball-map entry
+// in turn, with each POSE_EST). Time is passed in: the target's loop (lockstep or free-running, run_loops.hpp)
 // says when each frame arrived and what time it is.
 // All memory is inside the object (about 30 KB, mostly the GA's scratch); a target allocates
 // one statically. A BENCH_CONTROL Reset asks the target to construct it afresh.
