@@ -29,6 +29,29 @@ struct Nearest {
   plant::BallId ball = plant::kNoBall;
 };
 
+// The least-squares slope, with an intercept, of one error component against the true ball's
+// offset along the same axis of the robot's frame. A map that stretches or shrinks what the
+// camera sees (a wrong focal length or baseline, a distortion applied instead of removed) has a
+// slope that no averaging removes; noise, and a constant bias (judged on its own), have none.
+struct ScaleFit {
+  double n = 0.0, sum_b = 0.0, sum_e = 0.0, sum_bb = 0.0, sum_be = 0.0;  // m, m², over the judged entries
+  void add(double b, double e) {
+    n += 1.0;
+    sum_b += b;
+    sum_e += e;
+    sum_bb += b * b;
+    sum_be += b * e;
+  }
+  double spread() const { return n > 0.0 ? std::sqrt(std::max(0.0, sum_bb / n - (sum_b / n) * (sum_b / n))) : 0.0; }  // m, sd of the offsets
+  double slope() const {
+    const double v = n * sum_bb - sum_b * sum_b;
+    return v > 0.0 ? (n * sum_be - sum_b * sum_e) / v : 0.0;  // m of error per m of offset
+  }
+};
+
+constexpr double kScaleMinEntries = 100;  // judged entries before a scale error is judged
+constexpr double kScaleMinSpread = 0.3;    // m, sd of the balls' offsets along the axis
+
 struct Capture {
   SimTime t;
   Eigen::Vector2d where;  // m, world
@@ -41,8 +64,8 @@ class MapCheck final : public Check {
     char b[200];
     std::snprintf(b, sizeof b,
                   "confirmed entries seen within %s, at range r: none without a true ball within %.2f m + %.2f r; error <= %.2f m + "
-                  "%.2f r, mean <= %.3f m, bias <= %.3f m",
-                  formatSeconds(def.max_age).c_str(), def.ghost_radius, def.ghost_per_m, def.max, def.max_per_m, def.mean, def.bias);
+                  "%.2f r, mean <= %.3f m, bias <= %.3f m, scale error <= %.3f",
+                  formatSeconds(def.max_age).c_str(), def.ghost_radius, def.ghost_per_m, def.max, def.max_per_m, def.mean, def.bias, def.scale);
     r_.budget = b;
   }
 
@@ -76,6 +99,7 @@ class MapCheck final : public Check {
                     bias.x(), bias.y());
       fail(r_, end, b);
     }
+    const bool scale_judged = judgeScale(depth_, "depth", "in range", end) & judgeScale(lateral_, "lateral", "across the view", end);
     if (reports_ == 0) {
       r_.summary = "not judged: no MAP_BALL from the firmware";
     } else if (judged_ == 0 && ghosts_ == 0) {
@@ -88,16 +112,32 @@ class MapCheck final : public Check {
                     static_cast<unsigned long long>(ghosts_), mean, max_, formatSeconds(max_at_).c_str(), 100.0 * worst_share_,
                     bias.norm());
       r_.summary = b;
+      std::snprintf(b, sizeof b, "; scale error %+.3f depth, %+.3f lateral%s", depth_.slope(), lateral_.slope(),
+                    scale_judged ? "" : " (not judged: the balls' offsets spread too little)");
+      r_.summary += b;
     }
     r_.metrics = {{"reports", static_cast<double>(reports_)}, {"entries_max", entries_max_},
                   {"judged", n},                              {"ghosts", static_cast<double>(ghosts_)},
                   {"mean_m", mean},                           {"max_m", max_},
                   {"bias_m", bias.norm()},                    {"nearest_max_m", nearest_max_},
-                  {"worst_share", worst_share_}};
+                  {"worst_share", worst_share_},              {"depth_scale", depth_.slope()},
+                  {"lateral_scale", lateral_.slope()}};
     return r_;
   }
 
  private:
+  // False when too few entries, or entries too close to one line, were judged to give a slope.
+  bool judgeScale(const ScaleFit& fit, const char* axis, const char* across, SimTime end) {
+    if (fit.n < kScaleMinEntries || fit.spread() < kScaleMinSpread) return false;
+    if (std::fabs(fit.slope()) > def_.scale) {
+      char b[200];
+      std::snprintf(b, sizeof b, "map %s scale error %+.3f m/m: the map is %s by %.1f %% %s (%.0f entries)", axis, fit.slope(),
+                    fit.slope() < 0.0 ? "shrunk" : "stretched", 100.0 * std::fabs(fit.slope()), across, fit.n);
+      fail(r_, end, b);
+    }
+    return true;
+  }
+
   Nearest nearest(const Eigen::Vector2d& seen, const Observation& o) const {
     const Pose2& truth = o.truth.chassis.pose;
     Nearest best;
@@ -130,6 +170,9 @@ class MapCheck final : public Check {
     nearest_max_ = std::max(nearest_max_, n.distance);
     if (!n.on_floor) return;  // the ball was taken since it was last seen: no position to compare
     ++judged_;
+    const Eigen::Vector2d ball = seen - n.error;  // m, the true ball relative to the true pose
+    depth_.add(ball.x(), n.error.x());
+    lateral_.add(ball.y(), n.error.y());
     error_sum_ += n.distance;
     bias_sum_ += n.error;
     if (n.distance > max_) {
@@ -157,6 +200,7 @@ class MapCheck final : public Check {
   int entries_max_ = 0;
   double error_sum_ = 0.0, max_ = 0.0, nearest_max_ = 0.0, worst_share_ = 0.0;  // worst error / its tolerance
   Eigen::Vector2d bias_sum_{0.0, 0.0};
+  ScaleFit depth_, lateral_;  // forward error against forward offset; left against left
   bool max_flagged_ = false;
   SimTime max_at_;
 };
@@ -173,6 +217,7 @@ void MapCheckDef::validate(const std::string& at) const {
   v.check(max_per_m >= 0.0, "max_per_m", "must be >= 0", max_per_m);
   v.check(ghost_radius >= max && ghost_per_m >= max_per_m, "ghost_radius", "an entry within the error budget cannot be a ghost: needs ghost_radius >= max and ghost_per_m >= max_per_m");
   v.check(bias > 0.0, "bias", "must be > 0", bias);
+  v.check(scale > 0.0, "scale", "must be > 0", scale);
 }
 
 std::unique_ptr<Check> makeCheck(const MapCheckDef& def, const CheckContext&) { return std::make_unique<MapCheck>(def); }

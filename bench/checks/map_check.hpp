@@ -20,8 +20,9 @@ struct MapCheckDef {
   // per-entry tolerances grow with the entry's range r from the robot: radius + per_m · r.
   // Defaults: the reference firmware on the shipped scenarios, seeds 1–10, has no ghost (every
   // entry's nearest true ball within 0.10 m + 0.08 r), errors at most 72 % of their tolerance,
-  // a mean of at most 0.035 m and a bias of at most 0.011 m; the budgets leave ≥ ×1.6 (ghosts,
-  // out to the camera's 4.5 m), ×1.4 (each error), ×1.7 (mean) and ×2.7 (bias) above that.
+  // a mean of at most 0.035 m, a bias of at most 0.011 m and scale errors of at most 0.017
+  // (lateral) and 0.020 (depth); the budgets leave ≥ ×1.6 (ghosts, out to the camera's 4.5 m),
+  // ×1.4 (each error), ×1.7 (mean), ×2.7 (bias) and ×1.5 (scale) above that.
   bool enabled = true;
   SimTime max_age = SimTime::s(1);  // entries last seen longer ago are not judged (the estimate has moved since)
   double ghost_radius = 0.30;       // m: a confirmed entry with no true ball within ghost_radius + ghost_per_m · r is a ghost
@@ -30,6 +31,7 @@ struct MapCheckDef {
   double max = 0.20;                // m: each entry's error at most max + max_per_m · r
   double max_per_m = 0.08;          // m per m of range
   double bias = 0.03;               // m, length of the mean error vector in the robot's frame
+  double scale = 0.03;              // m of error per m of the ball's offset, forward and left (the slope of error on offset)
 
   template <class A>
   void describe(A& a) {
@@ -41,6 +43,7 @@ struct MapCheckDef {
     a.field("max", max, "m", "each entry's error at most max + max_per_m · range");
     a.field("max_per_m", max_per_m, "m/m", "its growth per metre of the entry's range");
     a.field("bias", bias, "m", "length of their mean error vector in the robot's frame");
+    a.field("scale", scale, "m/m", "their error's slope against the ball's offset, forward and left: a stretched or shrunk map");
   }
 
   void validate(const std::string& at) const;  // throws ConfigError

@@ -92,6 +92,26 @@ TEST(MapCheck, FailsEntriesMappedConsistentlyToTheSideOfTheirBall) {
   EXPECT_NEAR(r.metrics.at("mean_m"), 0.05, 1e-3);
 }
 
+// Five balls 2 m ahead, from 1 m right to 1 m left; each entry placed 5 % closer to the robot's
+// centreline than its ball (a distortion applied instead of removed): every error is at most
+// 5 cm and the mean error vector is zero, so only the scale budget sees it.
+TEST(MapCheck, FailsAMapShrunkAcrossTheViewThatMeanAndBiasBothPass) {
+  Feed f;
+  f.truth.chassis.pose = Pose2{{1.0, 0.0}, 0.785398};
+  const Pose2 pose = f.truth.chassis.pose;
+  const double lefts[] = {-1.0, -0.5, 0.0, 0.5, 1.0};  // m
+  for (int i = 0; i < 5; ++i)
+    f.truth.floor.push_back(plant::FloorBall{.id = static_cast<plant::BallId>(i), .position = pose.toWorld({2.0, lefts[i]})});
+  auto c = makeCheck(MapCheckDef{}, f.context());
+  for (int k = 0; k < 150; ++k) report(f, *c, SimTime::ms(20 * k), pose, pose.toWorld({2.0, 0.95 * lefts[k % 5]}));
+  const CheckResult r = c->finish(SimTime::s(3), false);
+  EXPECT_FALSE(r.passed);
+  EXPECT_TRUE(mentions(r, "map lateral scale error -0.050 m/m: the map is shrunk by 5.0 % across the view (150 entries)")) << r.summary;
+  EXPECT_FALSE(mentions(r, "map bias"));
+  EXPECT_FALSE(mentions(r, "mean map error"));
+  EXPECT_NEAR(r.metrics.at("depth_scale"), 0.0, 1e-6);
+}
+
 TEST(MapCheck, JudgesEntriesRelativeToTheFirmwaresOwnPoseEstimate) {
   Feed f;
   oneBall(f);

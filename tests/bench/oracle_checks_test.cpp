@@ -155,6 +155,44 @@ TEST(Checks, StorageFailsABallTheFullStorageRefused) {
   EXPECT_EQ(r.metrics.at("track_fills"), 1.0);
 }
 
+// The track fills at 10 s; the ball the brush takes at 12 s has no room: the evidence names it
+// and how long the track had been full.
+TEST(Checks, StorageFailsABallTakenIntoAFullTrackNamingItAndHowLongTheTrackHadBeenFull) {
+  Feed f;
+  auto c = makeCheck(StorageCheckDef{}, f.context());
+  f.truth.storage.in_track = 7;
+  f.at(*c, SimTime::s(9));
+  f.truth.storage.in_track = 8;
+  f.at(*c, SimTime::s(10));
+  EXPECT_TRUE(c->finish(SimTime::s(10), false).passed);
+  f.truth.storage.in_turntable = 1;
+  f.events.push_back({.time = SimTime::s(12), .kind = plant::EventKind::BallCaptured, .ball = 6, .where = {1.5, 2.0}});
+  f.at(*c, SimTime::s(12));
+  const CheckResult r = c->finish(SimTime::s(13), false);
+  EXPECT_FALSE(r.passed);
+  EXPECT_TRUE(mentions(r, "9 balls aboard, 1 more than the track holds (8 in the track, 1 on the turntable, 0 on the ramp); the brush "
+                          "took ball 6 at (1.50, 2.00), 2.00 s after the track filled"));
+  EXPECT_EQ(r.metrics.at("overfills"), 1.0);
+}
+
+TEST(Checks, StorageFailsMoreBallsAboardThanTheTrackHoldsOncePerEpisode) {
+  Feed f;
+  auto c = makeCheck(StorageCheckDef{}, f.context());
+  f.truth.storage.in_track = 7;
+  f.truth.storage.in_turntable = 1;  // 8: what the track holds
+  f.at(*c, SimTime::s(1));
+  EXPECT_TRUE(c->finish(SimTime::s(1), false).passed);
+  f.truth.storage.in_collector = 2;
+  f.at(*c, SimTime::s(2));
+  f.at(*c, SimTime::s(3));  // the same episode: no second item
+  const CheckResult r = c->finish(SimTime::s(4), false);
+  EXPECT_FALSE(r.passed);
+  ASSERT_EQ(r.evidence.size(), 1u);
+  EXPECT_EQ(r.evidence[0].t, SimTime::s(2));
+  EXPECT_TRUE(mentions(r, "10 balls aboard, 2 more than the track holds (7 in the track, 1 on the turntable, 2 on the ramp)"));
+  EXPECT_EQ(r.metrics.at("aboard_max"), 10.0);
+}
+
 TEST(Checks, ServeFailsAFeedIntoAServeWheelNotYetAtSpeed) {
   Feed f;
   auto c = makeCheck(ServeCheckDef{}, f.context());
