@@ -6,11 +6,13 @@
 // and the estimator check judges it separately. Tolerances grow with the entry's range, as
 // stereo depth error does. An entry with no true ball within the ghost radius — on the floor, or
 // captured within max_age — is a ghost; the others give the error: each against its tolerance,
-// the mean, and the mean error vector, whose length is a bias that no averaging removes.
+// the mean, the mean error vector, whose length is a bias that no averaging removes, and the
+// slope of the error against the ball's offset, forward and left: a map stretched or shrunk.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "bench/checks/map_check.hpp"
@@ -33,8 +35,11 @@ struct Nearest {
 // offset along the same axis of the robot's frame. A map that stretches or shrinks what the
 // camera sees (a wrong focal length or baseline, a distortion applied instead of removed) has a
 // slope that no averaging removes; noise, and a constant bias (judged on its own), have none.
+// The offset is the true one: regressed on the seen offset, plain noise would make a slope.
 struct ScaleFit {
-  double n = 0.0, sum_b = 0.0, sum_e = 0.0, sum_bb = 0.0, sum_be = 0.0;  // m, m², over the judged entries
+  double n = 0.0;                                        // judged entries
+  double sum_b = 0.0, sum_e = 0.0;                       // m: offsets, errors
+  double sum_bb = 0.0, sum_be = 0.0;                     // m²
   void add(double b, double e) {
     n += 1.0;
     sum_b += b;
@@ -42,15 +47,20 @@ struct ScaleFit {
     sum_bb += b * b;
     sum_be += b * e;
   }
-  double spread() const { return n > 0.0 ? std::sqrt(std::max(0.0, sum_bb / n - (sum_b / n) * (sum_b / n))) : 0.0; }  // m, sd of the offsets
-  double slope() const {
-    const double v = n * sum_bb - sum_b * sum_b;
-    return v > 0.0 ? (n * sum_be - sum_b * sum_e) / v : 0.0;  // m of error per m of offset
+  // m, the standard deviation of the offsets
+  double spread() const {
+    if (n == 0.0) return 0.0;
+    const double mean = sum_b / n;
+    return std::sqrt(std::max(0.0, sum_bb / n - mean * mean));
   }
+  // m of error per m of offset; only meaningful once the offsets spread (kScaleMinSpread)
+  double slope() const { return (n * sum_be - sum_b * sum_e) / (n * sum_bb - sum_b * sum_b); }
 };
 
-constexpr double kScaleMinEntries = 100;  // judged entries before a scale error is judged
-constexpr double kScaleMinSpread = 0.3;    // m, sd of the balls' offsets along the axis
+// A slope from fewer entries, or from offsets bunched closer than this, is mostly noise: the
+// reference's slopes over 100 or more entries spread 0.3 m or more stay within ±0.02.
+constexpr double kScaleMinEntries = 100;  // judged entries
+constexpr double kScaleMinSpread = 0.3;   // m, sd of the balls' offsets along the axis
 
 struct Capture {
   SimTime t;
@@ -99,7 +109,8 @@ class MapCheck final : public Check {
                     bias.x(), bias.y());
       fail(r_, end, b);
     }
-    const bool scale_judged = judgeScale(depth_, "depth", "in range", end) & judgeScale(lateral_, "lateral", "across the view", end);
+    const std::string depth_scale = judgeScale(depth_, "depth", "in range", end);
+    const std::string lateral_scale = judgeScale(lateral_, "lateral", "across the view", end);
     if (reports_ == 0) {
       r_.summary = "not judged: no MAP_BALL from the firmware";
     } else if (judged_ == 0 && ghosts_ == 0) {
@@ -112,30 +123,40 @@ class MapCheck final : public Check {
                     static_cast<unsigned long long>(ghosts_), mean, max_, formatSeconds(max_at_).c_str(), 100.0 * worst_share_,
                     bias.norm());
       r_.summary = b;
-      std::snprintf(b, sizeof b, "; scale error %+.3f depth, %+.3f lateral%s", depth_.slope(), lateral_.slope(),
-                    scale_judged ? "" : " (not judged: the balls' offsets spread too little)");
-      r_.summary += b;
+      r_.summary += "; scale error " + depth_scale + ", " + lateral_scale;
     }
     r_.metrics = {{"reports", static_cast<double>(reports_)}, {"entries_max", entries_max_},
                   {"judged", n},                              {"ghosts", static_cast<double>(ghosts_)},
                   {"mean_m", mean},                           {"max_m", max_},
                   {"bias_m", bias.norm()},                    {"nearest_max_m", nearest_max_},
-                  {"worst_share", worst_share_},              {"depth_scale", depth_.slope()},
-                  {"lateral_scale", lateral_.slope()}};
+                  {"worst_share", worst_share_}};
+    if (judgeable(depth_)) r_.metrics["depth_scale"] = depth_.slope();
+    if (judgeable(lateral_)) r_.metrics["lateral_scale"] = lateral_.slope();
     return r_;
   }
 
  private:
-  // False when too few entries, or entries too close to one line, were judged to give a slope.
-  bool judgeScale(const ScaleFit& fit, const char* axis, const char* across, SimTime end) {
-    if (fit.n < kScaleMinEntries || fit.spread() < kScaleMinSpread) return false;
+  static bool judgeable(const ScaleFit& fit) { return fit.n >= kScaleMinEntries && fit.spread() >= kScaleMinSpread; }
+
+  // Judges one axis's scale error; returns it in words for the summary ("-0.055 lateral", or
+  // why it was not judged).
+  std::string judgeScale(const ScaleFit& fit, const char* axis, const char* across, SimTime end) {
+    char b[200];
+    if (fit.n < kScaleMinEntries) {
+      std::snprintf(b, sizeof b, "%s not judged (%.0f entries, fewer than %.0f)", axis, fit.n, kScaleMinEntries);
+      return b;
+    }
+    if (fit.spread() < kScaleMinSpread) {
+      std::snprintf(b, sizeof b, "%s not judged (offsets spread %.2f m, less than %.1f m)", axis, fit.spread(), kScaleMinSpread);
+      return b;
+    }
     if (std::fabs(fit.slope()) > def_.scale) {
-      char b[200];
       std::snprintf(b, sizeof b, "map %s scale error %+.3f m/m: the map is %s by %.1f %% %s (%.0f entries)", axis, fit.slope(),
                     fit.slope() < 0.0 ? "shrunk" : "stretched", 100.0 * std::fabs(fit.slope()), across, fit.n);
       fail(r_, end, b);
     }
-    return true;
+    std::snprintf(b, sizeof b, "%+.3f %s", fit.slope(), axis);
+    return b;
   }
 
   Nearest nearest(const Eigen::Vector2d& seen, const Observation& o) const {

@@ -1,8 +1,9 @@
 #pragma once
 // The ball map: the firmware's MAP_BALL entries against the balls really on the floor — no
 // confirmed entry without a ball (ghosts), and confirmed entries where the balls are, as the
-// robot sees them from where it believes it is. Its budgets as a scenario sets them (`checks:
-// {map: …}`), listed once in describe(); the check itself is in map_check.cpp.
+// robot sees them from where it believes it is, with no scale error across the view or in
+// range. Its budgets as a scenario sets them (`checks: {map: …}`), listed once in describe();
+// the check itself is in map_check.cpp.
 
 #include <memory>
 #include <string>
@@ -14,7 +15,7 @@ namespace hil::bench {
 
 struct MapCheckDef {
   static constexpr const char* kName = "map";
-  static constexpr const char* kAbout = "the firmware's ball map (MAP_BALL): no ghosts, entries where the balls are";
+  static constexpr const char* kAbout = "the firmware's ball map (MAP_BALL): no ghosts, entries where the balls are, at their scale";
 
   // Stereo depth error grows with range (as Z², averaged down by repeated sightings), so the
   // per-entry tolerances grow with the entry's range r from the robot: radius + per_m · r.

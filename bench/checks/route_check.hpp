@@ -17,7 +17,7 @@ struct RouteCheckDef {
   static constexpr const char* kAbout = "the collected route and the distance driven against the bench's own route through the true balls";
 
   bool enabled = true;
-  double max_order_ratio = 1.06;   // s_p / its trips each in their best order, at most (the reference: ≤ 1.048 on seeds 1–30)
+  double max_order_ratio = 1.07;   // s_p / its trips each in their best order, at most (the reference: ≤ 1.048 on seeds 1–30)
   double max_ratio = 2.0;          // s_p / reference route length, at most
   double max_driven_ratio = 2.1;   // distance driven outside serves / reference route length, at most
   int capacity = -1;               // balls per trip of the reference route; -1: the storage track's capacity

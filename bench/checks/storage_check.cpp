@@ -12,6 +12,10 @@
 namespace hil::bench {
 namespace {
 
+// The balls the storage holds: the ramp, the turntable and the track. A ball in the serve channel
+// has left it (it waits for the friction wheel), so a track refilled meanwhile is not overfilled.
+int stored(const plant::StorageTruth& s) { return s.in_collector + s.in_turntable + s.in_track; }
+
 class StorageCheck final : public Check {
  public:
   explicit StorageCheck(const StorageCheckDef& def) : def_(def) {
@@ -32,8 +36,8 @@ class StorageCheck final : public Check {
       if (e.kind == plant::EventKind::BallRefused) refused(e, s);
       if (e.kind == plant::EventKind::BallCaptured) last_taken_ = e;
     }
-    aboard_max_ = std::max(aboard_max_, s.aboard());
-    const bool overfull = s.aboard() > s.track_capacity + def_.max_overfill;
+    aboard_max_ = std::max(aboard_max_, stored(s));
+    const bool overfull = stored(s) > s.track_capacity + def_.max_overfill;
     if (overfull && !overfull_) overfilled(o.t, s);
     overfull_ = overfull;
   }
@@ -63,7 +67,7 @@ class StorageCheck final : public Check {
     ++overfills_;
     char b[160];
     std::snprintf(b, sizeof b, "%d balls aboard, %d more than the track holds (%d in the track, %d on the turntable, %d on the ramp)",
-                  s.aboard(), s.aboard() - s.track_capacity, s.in_track, s.in_turntable, s.in_collector);
+                  stored(s), stored(s) - s.track_capacity, s.in_track, s.in_turntable, s.in_collector);
     std::string what = b;
     if (last_taken_) {
       std::snprintf(b, sizeof b, "; the brush took ball %u at (%.2f, %.2f)", static_cast<unsigned>(last_taken_->ball),

@@ -1,9 +1,10 @@
 #pragma once
 // Storage: the firmware stops collecting when its storage is full. Two oracles from the plant's
 // truth: every ball the running brush met while the storage could not take it (BallRefused),
-// and more balls aboard than the track holds (the rest wait on the turntable or the ramp, where
-// the design keeps none). A firmware that ignores its full-track laser, ends trips only by its
-// plan, or counts only the balls its laser sees, takes balls it has no room for. Budgets as a scenario sets them (`checks: {storage: …}`), listed
+// and more balls aboard than the track holds (the rest wait on the turntable or the ramp with no
+// room to go to; a ball in the serve channel has left the storage). A firmware that ignores its
+// full-track laser, ends trips only by its plan, or counts only the balls its laser sees, takes
+// balls it has no room for. Budgets as a scenario sets them (`checks: {storage: …}`), listed
 // once in describe().
 
 #include <memory>

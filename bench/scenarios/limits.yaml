@@ -1,9 +1,9 @@
 # Limits: the storage at its capacity on every trip and the serve at its longest. 24 balls lie
 # in 6 tight clusters of 4 (touching, 42 mm apart centre to centre). The map holds a cluster as
 # two or three entries (16-18 for the 24 balls on seeds 1-10), so a trip planned over 8 entries
-# meets more balls than the track's 8, and only the full-track laser ends it in time. The
-# storage check judges every ball the running brush meets while the storage is full and every
-# one it takes into a full track.
+# meets more balls than the track's 8, and only the full-track laser or a count of the balls
+# going in ends it in time. The storage check judges every ball the running brush meets while
+# the storage is full, and every ball aboard beyond the track's room.
 # Not reached: the wheel clamp (the reference firmware never asks for more than 153 rpm,
 # v0 + |omega|max x half the track).
 name: limits

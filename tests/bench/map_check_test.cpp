@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <numbers>
+
 #include "bench/checks/check_list.hpp"
 #include "bench/run.hpp"
 #include "common/error.hpp"
@@ -92,24 +94,47 @@ TEST(MapCheck, FailsEntriesMappedConsistentlyToTheSideOfTheirBall) {
   EXPECT_NEAR(r.metrics.at("mean_m"), 0.05, 1e-3);
 }
 
+constexpr double kLefts[] = {-1.0, -0.5, 0.0, 0.5, 1.0};  // m
+
+// A robot at (1, 0) facing north-east, balls 2 m ahead of it at kLefts to its left.
+Pose2 fiveBallsAcross(Feed& f) {
+  f.truth.chassis.pose = Pose2{{1.0, 0.0}, std::numbers::pi / 4};
+  for (int i = 0; i < 5; ++i)
+    f.truth.floor.push_back(
+        plant::FloorBall{.id = static_cast<plant::BallId>(i), .position = f.truth.chassis.pose.toWorld({2.0, kLefts[i]})});
+  return f.truth.chassis.pose;
+}
+
 // Five balls 2 m ahead, from 1 m right to 1 m left; each entry placed 5 % closer to the robot's
 // centreline than its ball (a distortion applied instead of removed): every error is at most
 // 5 cm and the mean error vector is zero, so only the scale budget sees it.
 TEST(MapCheck, FailsAMapShrunkAcrossTheViewThatMeanAndBiasBothPass) {
   Feed f;
-  f.truth.chassis.pose = Pose2{{1.0, 0.0}, 0.785398};
-  const Pose2 pose = f.truth.chassis.pose;
-  const double lefts[] = {-1.0, -0.5, 0.0, 0.5, 1.0};  // m
-  for (int i = 0; i < 5; ++i)
-    f.truth.floor.push_back(plant::FloorBall{.id = static_cast<plant::BallId>(i), .position = pose.toWorld({2.0, lefts[i]})});
+  const Pose2 pose = fiveBallsAcross(f);
   auto c = makeCheck(MapCheckDef{}, f.context());
-  for (int k = 0; k < 150; ++k) report(f, *c, SimTime::ms(20 * k), pose, pose.toWorld({2.0, 0.95 * lefts[k % 5]}));
+  for (int k = 0; k < 150; ++k) report(f, *c, SimTime::ms(20 * k), pose, pose.toWorld({2.0, 0.95 * kLefts[k % 5]}));
   const CheckResult r = c->finish(SimTime::s(3), false);
   EXPECT_FALSE(r.passed);
   EXPECT_TRUE(mentions(r, "map lateral scale error -0.050 m/m: the map is shrunk by 5.0 % across the view (150 entries)")) << r.summary;
   EXPECT_FALSE(mentions(r, "map bias"));
   EXPECT_FALSE(mentions(r, "mean map error"));
-  EXPECT_NEAR(r.metrics.at("depth_scale"), 0.0, 1e-6);
+  // Every ball is 2 m ahead: no depth spread, so no depth scale, and the summary says why.
+  EXPECT_NE(r.summary.find("scale error depth not judged (offsets spread 0.00 m, less than 0.3 m), -0.050 lateral"), std::string::npos)
+      << r.summary;
+  EXPECT_EQ(r.metrics.count("depth_scale"), 0u);
+  EXPECT_NEAR(r.metrics.at("lateral_scale"), -0.05, 1e-6);
+}
+
+// The same shrunk map from 60 reports: too few entries for a slope to mean anything.
+TEST(MapCheck, LeavesTheScaleUnjudgedOverTooFewEntriesAndSaysSo) {
+  Feed f;
+  const Pose2 pose = fiveBallsAcross(f);
+  auto c = makeCheck(MapCheckDef{}, f.context());
+  for (int k = 0; k < 60; ++k) report(f, *c, SimTime::ms(20 * k), pose, pose.toWorld({2.0, 0.95 * kLefts[k % 5]}));
+  const CheckResult r = c->finish(SimTime::s(2), false);
+  EXPECT_TRUE(r.passed) << r.summary;
+  EXPECT_NE(r.summary.find("lateral not judged (60 entries, fewer than 100)"), std::string::npos) << r.summary;
+  EXPECT_EQ(r.metrics.count("lateral_scale"), 0u);
 }
 
 TEST(MapCheck, JudgesEntriesRelativeToTheFirmwaresOwnPoseEstimate) {

@@ -193,6 +193,19 @@ TEST(Checks, StorageFailsMoreBallsAboardThanTheTrackHoldsOncePerEpisode) {
   EXPECT_EQ(r.metrics.at("aboard_max"), 10.0);
 }
 
+// A serve: one ball waits in the channel for the friction wheel while the turntable refills the
+// track to 8. That ball has left the storage; nothing is overfilled.
+TEST(Checks, StorageCountsNoBallInTheServeChannelAgainstTheTrack) {
+  Feed f;
+  auto c = makeCheck(StorageCheckDef{}, f.context());
+  f.truth.storage.in_track = 8;
+  f.truth.storage.in_channel = 1;
+  f.at(*c, SimTime::s(1));
+  const CheckResult r = c->finish(SimTime::s(2), false);
+  EXPECT_TRUE(r.passed) << (r.evidence.empty() ? r.summary : r.evidence[0].what);
+  EXPECT_EQ(r.metrics.at("aboard_max"), 8.0);
+}
+
 TEST(Checks, ServeFailsAFeedIntoAServeWheelNotYetAtSpeed) {
   Feed f;
   auto c = makeCheck(ServeCheckDef{}, f.context());
