@@ -1,6 +1,7 @@
 #include "bench/run.hpp"
 
 #include <chrono>
+#include <cstdio>
 #include <memory>
 #include <optional>
 
@@ -8,6 +9,7 @@
 #include "bench/firmware_attachment.hpp"
 #include "bench/taps/end_conditions.hpp"
 #include "bench/taps/frame_log_tap.hpp"
+#include "bench/taps/nmea_tap.hpp"
 #include "bench/taps/progress_tap.hpp"
 #include "firmware_iface/frame_log.hpp"
 
@@ -57,6 +59,21 @@ std::string describeDelivery(const fwif::LockstepBench& l) {
   return mode + " (" + declared + ")";
 }
 
+// The GNSS's NMEA port and its tap, when the scenario asks for one; its path goes to stderr at
+// once, so a reader can open it before the first fix.
+struct NmeaOutput {
+  std::optional<NmeaPort> port;
+  std::optional<NmeaTap> tap;
+  NmeaOutput(const sensors::GnssDef& gnss, const fwif::Catalogue& catalogue) {
+    if (gnss.nmea_port.empty()) return;
+    std::vector<NmeaSentence> sentences;
+    for (const std::string& n : gnss.nmea_sentences) sentences.push_back(*nmeaSentenceNamed(n));  // validated
+    port.emplace(NmeaPort::open(gnss.nmea_port, gnss.nmea_baud));
+    std::fprintf(stderr, "GNSS NMEA on %s\n", port->path().c_str());
+    tap.emplace(catalogue, std::move(sentences), *port);
+  }
+};
+
 }  // namespace
 
 RunResult runScenario(const Scenario& s, const RunOptions& opt) {
@@ -92,6 +109,8 @@ RunResult runScenario(const Scenario& s, const RunOptions& opt) {
   loop.addTap(trajectory);
   std::optional<ProgressTap> progress;
   if (opt.progress) loop.addTap(progress.emplace(s.name, s.duration));
+  NmeaOutput nmea(s.loop.sensors.gnss, catalogue);
+  if (nmea.tap) loop.addTap(*nmea.tap);
   StandbyEnd standby(s.end_after_standby);
   InterruptEnd interrupt(opt.interrupted);
   loop.addTap(standby);
@@ -114,6 +133,7 @@ RunResult runScenario(const Scenario& s, const RunOptions& opt) {
   if (r.verdict == Verdict::Pass) judgeChecks(r);
   r.fault_windows = loop.faults().windows();
   r.trajectory = trajectory.finish(loop.plant().truth());
+  if (nmea.tap) r.nmea = {nmea.port->path(), nmea.tap->written(), nmea.tap->dropped()};
   if (log && !log->flush()) {
     r.verdict = Verdict::Error;
     r.reason = "frames.log could not be written completely (disk full?)";

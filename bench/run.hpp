@@ -8,6 +8,7 @@
 #include <csignal>
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,11 @@ struct RunResult {
   std::vector<std::string> dbc_warnings;  // irregularities the DBC reader tolerated, file:line:column
   Trajectory trajectory;
   std::vector<faults::AppliedWindow> fault_windows;  // every fault window that opened
+  struct Nmea {
+    std::string port;                             // what a reader opened
+    std::uint64_t written = 0, dropped = 0;       // sentences
+  };
+  std::optional<Nmea> nmea;                       // the GNSS's NMEA output, when the scenario had one
 };
 
 struct RunOptions {

@@ -100,6 +100,7 @@ std::string reportJson(const Scenario& s, const RunResult& r) {
   j["real_time_factor"] = realTimeFactor(r);
   j["lockstep_stops"] = r.stops;
   j["lockstep"] = {{"delivery", r.delivery}, {"time_marks", r.time_marks}};
+  if (r.nmea) j["gnss_nmea"] = {{"port", r.nmea->port}, {"sentences_written", r.nmea->written}, {"sentences_dropped", r.nmea->dropped}};
   const fwif::TransportStats& l = r.link_stats;
   j["link"] = {{"url", r.link},
                {"frames_sent", l.sent},

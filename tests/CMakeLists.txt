@@ -159,6 +159,8 @@ hil_external_test(CandiedDecodesTheDbcCorpusLikeTheCodec
   node ${HIL_EXT}/check_candied.mjs --corpus ${CMAKE_CURRENT_SOURCE_DIR}/firmware_iface/dbc $<TARGET_FILE:hil_dbc>)
 hil_external_test(PythonCanSlcanExchangesFramesBothWays
   ${HIL_EXT}/check_python_can_slcan.sh $<TARGET_FILE:hil_link_echo>)
+hil_external_test(Pynmea2ParsesTheGnssNmeaTheBenchWritesOnASerialPort
+  ${HIL_EXT}/check_nmea_pynmea2.sh $<TARGET_FILE:hilbench> ${PROJECT_SOURCE_DIR})
 
 hil_add_test(hil_firmware_tests
   SOURCES
@@ -177,7 +179,7 @@ hil_add_test(hil_firmware_tests
 
 hil_add_test(hil_bench_tests
   SOURCES bench/checks_test.cpp bench/closed_loop_test.cpp bench/delivery_test.cpp bench/estimator_test.cpp bench/map_check_test.cpp
-          bench/oracle_checks_test.cpp bench/run_report_test.cpp bench/run_test.cpp bench/scenario_test.cpp
+          bench/nmea_test.cpp bench/oracle_checks_test.cpp bench/run_report_test.cpp bench/run_test.cpp bench/scenario_test.cpp
   DEPS hil::bench hil::firmware_link
   LABELS bench)
 hil_add_program(hil_scripted_firmware SOURCES bench/scripted_firmware.cpp DEPS hil::firmware_link CLI11::CLI11)

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -34,6 +35,10 @@ struct GnssDef {
   FixQuality quality = FixQuality::Dgps;     // SBAS-corrected
   int satellites = 14;          // typical open-sky BeiDou + GPS count
   double hdop = 0.9;
+  // The same fixes as NMEA 0183 on a serial port, beside GNSS_FIX on the CAN link (bench/taps/nmea_tap.hpp).
+  std::string nmea_port;                                  // "": none; "pty": a new pseudo-terminal; else a device
+  std::vector<std::string> nmea_sentences{"GGA", "RMC", "VTG"};  // each fix as these, in this order
+  int nmea_baud = 115200;                                 // the device's rate (a pty has none)
 
   // The keys of `sensors.gnss` (common/config_archive.hpp).
   template <class A>
@@ -43,6 +48,9 @@ struct GnssDef {
     a.field("bias_sigma", bias_sigma, "m", "Gauss–Markov bias, per horizontal axis");
     a.field("bias_tau", bias_tau, "s", "bias correlation time");
     a.pair("origin", origin.lat_deg, origin.lon_deg, "deg", "the clearing point, [latitude, longitude]");
+    a.field("nmea_port", nmea_port, "", "NMEA 0183 output beside the CAN link: \"pty\" (a new pseudo-terminal) or a serial device; empty: none");
+    a.field("nmea_sentences", nmea_sentences, "", "the sentences sent for each fix: GGA, RMC, VTG");
+    a.field("nmea_baud", nmea_baud, "baud", "the serial device's rate");
   }
 
   void validate(const std::string& at = "gnss") const;

@@ -4,13 +4,11 @@
 set -uo pipefail
 echo_tool=$1
 here=$(dirname "$0")
-command -v socat >/dev/null || { echo "SKIP: socat is not installed"; exit 77; }
+. "$here/pty_pair.sh"
 /usr/bin/python3 -c 'import can, serial' 2>/dev/null || { echo "SKIP: python3-can / python3-serial missing"; exit 77; }
-dir=$(mktemp -d)
-socat pty,raw,echo=0,link="$dir/py" pty,raw,echo=0,link="$dir/hil" 2>"$dir/socat.log" &
-socat_pid=$!
+dir=$(mktemp -d) socat_pid= echo_pid=
 trap 'kill $socat_pid $echo_pid 2>/dev/null; rm -rf "$dir"' EXIT
-for _ in $(seq 100); do [ -e "$dir/py" ] && [ -e "$dir/hil" ] && break; sleep 0.05; done
+pty_pair "$dir" py hil
 count=200
 timeout 60 "$echo_tool" "slcan://$dir/hil?role=device" --count $count --idle-ms 10000 &
 echo_pid=$!
