@@ -8,7 +8,7 @@ packages=(
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libsqlite3-dev sqlite3 libpng-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   # third-party tools the tests check the bench against
-  python3-can python3-serial python3-nmea2 socat tshark can-utils nodejs
+  python3-can python3-serial python3-nmea2 socat tshark can-utils nodejs gpsd gpsd-clients
   # the STM32F4 firmware (firmware/targets/stm32f4) and its self-test under QEMU's netduinoplus2
   gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm
   # the SocketCAN VM (scripts/vcan-vm): QEMU, a static busybox, xz for the kernel image

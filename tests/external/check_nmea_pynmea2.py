@@ -6,26 +6,9 @@ import sys
 
 import pynmea2
 
-GNSS_FIX = 0x180
+from gnss_frames import can_fixes
+
 capture, frames_log, report_json = sys.argv[1:4]
-
-
-def can_fixes(path):
-    """(lat, lon) of every GNSS_FIX sent to the firmware, in order (signed 32-bit, 1e-7 deg, little-endian)."""
-    out = []
-    for line in open(path):
-        parts = line.split()
-        if len(parts) < 3 or "#" not in parts[2]:
-            continue
-        ident, data = parts[2].split("#", 1)
-        if int(ident, 16) != GNSS_FIX:
-            continue
-        raw = bytes.fromhex(data)
-        lat = int.from_bytes(raw[0:4], "little", signed=True) * 1e-7
-        lon = int.from_bytes(raw[4:8], "little", signed=True) * 1e-7
-        out.append((lat, lon))
-    return out
-
 
 text = open(capture, "rb").read().decode("ascii")
 lines = [l for l in text.split("\r\n") if l]
@@ -44,7 +27,7 @@ if len(lines) != report["sentences_written"]:
     errors.append(f"read {len(lines)} sentences, the bench wrote {report['sentences_written']}")
 if not (kinds.get("GGA") == kinds.get("RMC") == kinds.get("VTG") == len(fixes)):
     errors.append(f"sentences {kinds} for {len(fixes)} GNSS_FIX frames")
-worst = max((max(abs(g[0] - f[0]), abs(g[1] - f[1])) for g, f in zip(ggas, fixes)), default=0.0)
+worst = max((max(abs(g[0] - f[1]), abs(g[1] - f[2])) for g, f in zip(ggas, fixes)), default=0.0)
 if worst > 2e-7:
     errors.append(f"a GGA position is {worst:.2e} deg from its GNSS_FIX")
 if errors:
