@@ -11,6 +11,7 @@
 #include "bench/taps/frame_log_tap.hpp"
 #include "bench/taps/nmea_tap.hpp"
 #include "bench/taps/progress_tap.hpp"
+#include "common/error.hpp"
 #include "firmware_iface/frame_log.hpp"
 
 namespace hil::bench {
@@ -68,7 +69,11 @@ struct NmeaOutput {
     if (gnss.nmea_port.empty()) return;
     std::vector<NmeaSentence> sentences;
     for (const std::string& n : gnss.nmea_sentences) sentences.push_back(*nmeaSentenceNamed(n));  // validated
-    port.emplace(NmeaPort::open(gnss.nmea_port, gnss.nmea_baud));
+    try {
+      port.emplace(NmeaPort::open(gnss.nmea_port, gnss.nmea_baud));
+    } catch (const std::runtime_error& e) {  // a missing, busy or unusable device: the scenario cannot run
+      throw ConfigError("sensors.gnss.nmea_port", e.what());
+    }
     std::fprintf(stderr, "GNSS NMEA on %s\n", port->path().c_str());
     tap.emplace(catalogue, std::move(sentences), *port);
   }

@@ -89,6 +89,18 @@ TEST(Run, TheSameSeedGivesAByteIdenticalFrameLog) {
   EXPECT_FALSE(slurp(c / "frames.log") == la) << "a different seed should change the run";
 }
 
+TEST(Run, RefusesAnNmeaPortThatCannotOpenNamingTheKeyAndTheDevice) {
+  Scenario s = shipped("smoke.yaml");
+  s.loop.sensors.gnss.nmea_port = "/dev/no-such-gnss";
+  try {
+    runScenario(s, {outDir("nmea-missing"), false});
+    FAIL() << "ran with a missing NMEA device";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.key(), "sensors.gnss.nmea_port");
+    EXPECT_NE(std::string(e.what()).find("/dev/no-such-gnss"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Run, TheHostFirmwareProcessGivesTheSameFramesAsTheInProcessOne) {
   Scenario s = shipped("smoke.yaml");
   s.duration = SimTime::s(30);
