@@ -96,24 +96,24 @@ TEST(MapCheck, FailsEntriesMappedConsistentlyToTheSideOfTheirBall) {
 
 constexpr double kLefts[] = {-1.0, -0.5, 0.0, 0.5, 1.0};  // m
 
-// A robot at (1, 0) facing north-east, balls 2 m ahead of it at kLefts to its left.
-Pose2 fiveBallsAcross(Feed& f) {
-  f.truth.chassis.pose = Pose2{{1.0, 0.0}, std::numbers::pi / 4};
+// A robot at (1, 0) facing north-east, five balls 2 m ahead of it at kLefts to its left, and
+// `reports` MAP_BALL entries cycling over them, each placed 5 % closer to the robot's centreline
+// than its ball (a distortion applied instead of removed). Returns the map check's result.
+CheckResult shrunkMap(int reports) {
+  Feed f;
+  const Pose2 pose{{1.0, 0.0}, std::numbers::pi / 4};
+  f.truth.chassis.pose = pose;
   for (int i = 0; i < 5; ++i)
-    f.truth.floor.push_back(
-        plant::FloorBall{.id = static_cast<plant::BallId>(i), .position = f.truth.chassis.pose.toWorld({2.0, kLefts[i]})});
-  return f.truth.chassis.pose;
+    f.truth.floor.push_back(plant::FloorBall{.id = static_cast<plant::BallId>(i), .position = pose.toWorld({2.0, kLefts[i]})});
+  auto c = makeCheck(MapCheckDef{}, f.context());
+  for (int k = 0; k < reports; ++k) report(f, *c, SimTime::ms(20 * k), pose, pose.toWorld({2.0, 0.95 * kLefts[k % 5]}));
+  return c->finish(SimTime::ms(20 * reports), false);
 }
 
-// Five balls 2 m ahead, from 1 m right to 1 m left; each entry placed 5 % closer to the robot's
-// centreline than its ball (a distortion applied instead of removed): every error is at most
-// 5 cm and the mean error vector is zero, so only the scale budget sees it.
+// The shrunk map from 150 reports: every error is at most 5 cm and the mean error vector is
+// zero, so only the scale budget sees it.
 TEST(MapCheck, FailsAMapShrunkAcrossTheViewThatMeanAndBiasBothPass) {
-  Feed f;
-  const Pose2 pose = fiveBallsAcross(f);
-  auto c = makeCheck(MapCheckDef{}, f.context());
-  for (int k = 0; k < 150; ++k) report(f, *c, SimTime::ms(20 * k), pose, pose.toWorld({2.0, 0.95 * kLefts[k % 5]}));
-  const CheckResult r = c->finish(SimTime::s(3), false);
+  const CheckResult r = shrunkMap(150);
   EXPECT_FALSE(r.passed);
   EXPECT_TRUE(mentions(r, "map lateral scale error -0.050 m/m: the map is shrunk by 5.0 % across the view (150 entries)")) << r.summary;
   EXPECT_FALSE(mentions(r, "map bias"));
@@ -127,11 +127,7 @@ TEST(MapCheck, FailsAMapShrunkAcrossTheViewThatMeanAndBiasBothPass) {
 
 // The same shrunk map from 60 reports: too few entries for a slope to mean anything.
 TEST(MapCheck, LeavesTheScaleUnjudgedOverTooFewEntriesAndSaysSo) {
-  Feed f;
-  const Pose2 pose = fiveBallsAcross(f);
-  auto c = makeCheck(MapCheckDef{}, f.context());
-  for (int k = 0; k < 60; ++k) report(f, *c, SimTime::ms(20 * k), pose, pose.toWorld({2.0, 0.95 * kLefts[k % 5]}));
-  const CheckResult r = c->finish(SimTime::s(2), false);
+  const CheckResult r = shrunkMap(60);
   EXPECT_TRUE(r.passed) << r.summary;
   EXPECT_NE(r.summary.find("lateral not judged (60 entries, fewer than 100)"), std::string::npos) << r.summary;
   EXPECT_EQ(r.metrics.count("lateral_scale"), 0u);
