@@ -19,6 +19,7 @@ hil_add_module(bench
     checks/collected_route.cpp
     ${CHECK_SOURCES}
     closed_loop.cpp
+    realtime_pacer.cpp
     firmware_attachment.cpp
     firmware_process.cpp
     outcome.cpp

@@ -13,17 +13,19 @@ void keepReport(const DecodedFrame& d, SimTime t, FirmwareState& state) {
   }
 }
 
-void decodeFirmwareFrames(std::span<const fwif::CanFrame> frames, SimTime t, const fwif::Catalogue& catalogue,
+void decodeFirmwareFrames(std::span<const fwif::CanFrame> frames, SimTime t, std::span<const SimTime> arrived,
+                          const fwif::Catalogue& catalogue,
                           std::vector<DecodedFrame>& decoded, std::vector<const fwif::CanFrame*>& undecodable,
                           FirmwareState& state) {
   decoded.clear();
   undecodable.clear();
-  for (const fwif::CanFrame& f : frames) {
-    DecodedFrame d{fwif::Group::Sync, {}, &f};
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    const fwif::CanFrame& f = frames[i];
+    DecodedFrame d{fwif::Group::Sync, {}, &f, i < arrived.size() ? arrived[i] : t};
     const fwif::DecodeStatus s = catalogue.decode(f, d.group, d.values);
     if (s == fwif::DecodeStatus::Ok) {
       decoded.push_back(d);
-      keepReport(d, t, state);
+      keepReport(d, d.at, state);
       continue;
     }
     undecodable.push_back(&f);

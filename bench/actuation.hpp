@@ -15,10 +15,11 @@
 
 namespace hil::bench {
 
-// Decodes the firmware's `frames`, received at t: the catalogue's into `decoded` (reports kept
-// in `state`), the others (counted in `state` as unknown or malformed) into `undecodable`. Both
-// point into `frames`.
-void decodeFirmwareFrames(std::span<const fwif::CanFrame> frames, SimTime t, const fwif::Catalogue& catalogue,
+// Decodes the firmware's `frames`, received at t (or each at `arrived[i]`, when given): the
+// catalogue's into `decoded` (reports kept in `state`), the others (counted in `state` as
+// unknown or malformed) into `undecodable`. Both point into `frames`.
+void decodeFirmwareFrames(std::span<const fwif::CanFrame> frames, SimTime t, std::span<const SimTime> arrived,
+                          const fwif::Catalogue& catalogue,
                           std::vector<DecodedFrame>& decoded, std::vector<const fwif::CanFrame*>& undecodable,
                           FirmwareState& state);
 // Keeps a firmware report (FW_STATE, POSE_EST, LOOP_TIMING) received at t in `state`; other

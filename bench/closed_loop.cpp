@@ -1,6 +1,7 @@
 #include "bench/closed_loop.hpp"
 
 #include "bench/sensor_frames.hpp"
+#include "common/error.hpp"
 #include "firmware/targets/link/linked_firmware.hpp"
 
 namespace hil::bench {
@@ -21,22 +22,38 @@ const std::vector<faults::FaultDef>& validated(const std::vector<faults::FaultDe
   return defs;
 }
 
+constexpr std::string_view kTimingNames[] = {"lockstep", "realtime"};
+constexpr std::uint64_t kTime40 = (std::uint64_t{1} << 40) - 1;  // TIME_MARK.TimeUs is 40 bits
+
 }  // namespace
+
+std::span<const std::string_view> timingNames() { return kTimingNames; }
 
 ClosedLoop::ClosedLoop(const ClosedLoopDef& def, const fwif::Catalogue& catalogue, fwif::Transport& link,
                        fwlink::LinkedFirmware* in_process)
     : catalogue_(catalogue),
       plant_(def.plant, def.seed),
       sensors_(def.sensors, def.plant, def.seed),
+      link_(link),
       lockstep_(link, catalogue, def.lockstep),
       faults_(validated(def.faults), def.seed, resetFrame(catalogue)),
       in_process_(in_process),
       control_(catalogue.messageOf(fwif::Group::BenchControl)),
       step_(def.step) {
   faults_.attach(boundaries_);
+  if (def.timing == Timing::Realtime) {
+    if (in_process != nullptr)
+      throw ConfigError("timing", "realtime needs a firmware on its own clock (exec:, a board), not the in-process reference");
+    pacer_.emplace(def.realtime, def.step);
+    time_sync_ = def.realtime.time_sync;
+    next_time_mark_ = SimTime::zero();
+    if (def.realtime.reset_at_start) start_reset_ = resetFrame(catalogue);
+  }
 }
 
-LoopEnd ClosedLoop::runUntil(SimTime end) {
+LoopEnd ClosedLoop::runUntil(SimTime end) { return pacer_ ? runRealtime(end) : runLockstep(end); }
+
+LoopEnd ClosedLoop::runLockstep(SimTime end) {
   while (plant_.now() < end) {
     const SimTime t = plant_.now();
     // At most one stop per plant time: a firmware asking to wake "now" again cannot spin the bench.
@@ -53,6 +70,19 @@ LoopEnd ClosedLoop::runUntil(SimTime end) {
   return LoopEnd::Reached;
 }
 
+// Every plant time is a stop, at its deadline on the wall clock.
+LoopEnd ClosedLoop::runRealtime(SimTime end) {
+  pacer_->start(link_, start_reset_ ? &*start_reset_ : nullptr);
+  while (plant_.now() < end) {
+    const LoopEnd e = realtimeStop(plant_.now());
+    const bool ended = notifyTaps();
+    if (e != LoopEnd::Reached) return e;
+    if (ended) return LoopEnd::Ended;
+    stepPlant();
+  }
+  return LoopEnd::Reached;
+}
+
 bool ClosedLoop::stopDue(SimTime t) const {
   if (t >= wakeup_) return true;
   // Latched inputs wait for the wake-up; a firmware that asked for none still gets them when due,
@@ -62,7 +92,8 @@ bool ClosedLoop::stopDue(SimTime t) const {
 
 bool ClosedLoop::notifyTaps() {
   const Observation o{stop_.t,           plant_.truth(),       stop_.events, stop_.decoded, stop_.to_firmware,
-                      stop_.undecodable, stop_.from_firmware, state_,       wakeup_,       stop_.latched};
+                      stop_.undecodable, stop_.from_firmware, state_,       wakeup_,       stop_.latched,
+                      pacer_ ? &pacer_->lateness() : nullptr,   stop_.arrived};
   bool ends = false;
   for (StopTap* tap : taps_) {
     tap->observe(o);
@@ -102,19 +133,63 @@ LoopEnd ClosedLoop::exchange(SimTime t) {
   stop_.to_firmware.swap(inputs_);
   inputs_.clear();
   stop_.from_firmware = std::move(out.from_firmware);
+  stop_.arrived.clear();
   boundaries_.fromFirmware(t, stop_.from_firmware);
-  decodeFirmwareFrames(stop_.from_firmware, t, catalogue_, stop_.decoded, stop_.undecodable, state_);
-  stop_.events = std::span<const plant::PlantEvent>(events_).subspan(events_reported_);
-  events_reported_ = events_.size();
   switch (out.status) {
     case fwif::StepOutcome::Status::Done: break;
-    case fwif::StepOutcome::Status::Timeout: return LoopEnd::FirmwareHang;
-    case fwif::StepOutcome::Status::Closed: return LoopEnd::FirmwareGone;
-    case fwif::StepOutcome::Status::Error: return LoopEnd::LinkError;
+    case fwif::StepOutcome::Status::Timeout: takeFirmwareFrames(t, false); return LoopEnd::FirmwareHang;
+    case fwif::StepOutcome::Status::Closed: takeFirmwareFrames(t, false); return LoopEnd::FirmwareGone;
+    case fwif::StepOutcome::Status::Error: takeFirmwareFrames(t, false); return LoopEnd::LinkError;
   }
-  applyFirmwareCommands(stop_.decoded, t, plant_, state_, boundaries_);
+  takeFirmwareFrames(t, true);
   wakeup_ = out.next_wakeup;
   return LoopEnd::Reached;
+}
+
+// Reads what the firmware sent before t's deadline (each frame through the from-firmware
+// interceptors at its own arrival time), then sends t's inputs at the deadline.
+LoopEnd ClosedLoop::realtimeStop(SimTime t) {
+  arrivals_.clear();
+  const fwif::IoStatus read = pacer_->readUntil(t, link_, arrivals_);
+  stop_.from_firmware.clear();
+  stop_.arrived.clear();
+  for (const fwif::TimedFrame& a : arrivals_) {
+    one_.assign(1, a.frame);
+    boundaries_.fromFirmware(a.at, one_);
+    for (const fwif::CanFrame& f : one_) {
+      stop_.from_firmware.push_back(f);
+      stop_.arrived.push_back(a.at);
+    }
+  }
+  if (t >= next_time_mark_) {  // the bench's clock, first: a board reads the step's timestamps with it
+    fwif::CanFrame mark;
+    catalogue_.encode(fwif::Group::TimeMark, {static_cast<double>(static_cast<std::uint64_t>(t.count()) & kTime40)}, mark);
+    inputs_.insert(inputs_.begin(), {t, mark});
+    next_time_mark_ = time_sync_ > SimTime::zero() ? t + time_sync_ : SimTime::max();
+  }
+  sending_.clear();
+  for (const fwif::TimedFrame& f : inputs_) sending_.push_back(f.frame);
+  const fwif::IoStatus sent = read == fwif::IoStatus::Ok ? pacer_->send(t, link_, sending_) : read;
+  stop_.t = t;
+  stop_.latched = false;
+  stop_.to_firmware.swap(inputs_);
+  inputs_.clear();
+  command_due_ = false;
+  const bool ok = sent == fwif::IoStatus::Ok;
+  takeFirmwareFrames(t, ok);
+  if (ok) {
+    reached_ = t;
+    return LoopEnd::Reached;
+  }
+  if (sent == fwif::IoStatus::Timeout) return LoopEnd::FirmwareHang;
+  return sent == fwif::IoStatus::Closed ? LoopEnd::FirmwareGone : LoopEnd::LinkError;
+}
+
+void ClosedLoop::takeFirmwareFrames(SimTime t, bool apply) {
+  decodeFirmwareFrames(stop_.from_firmware, t, stop_.arrived, catalogue_, stop_.decoded, stop_.undecodable, state_);
+  stop_.events = std::span<const plant::PlantEvent>(events_).subspan(events_reported_);
+  events_reported_ = events_.size();
+  if (apply) applyFirmwareCommands(stop_.decoded, t, plant_, state_, boundaries_);
 }
 
 }  // namespace hil::bench

@@ -1,5 +1,5 @@
 #pragma once
-// The closed loop: plant, sensors and a firmware on a link, in lockstep — the one run loop.
+// The closed loop: plant, sensors and a firmware on a link, in lockstep or in real time — the one run loop.
 // Each 1 ms plant step is followed by the sensors; the bench stops when the firmware asked to
 // wake or, in exact delivery, when a sample is published; it sends the frames due (in latched
 // delivery those published since the last stop, with their times) and SYNC(t), takes the
@@ -9,12 +9,19 @@
 // logs, pictures, progress, end conditions). A firmware that stops answering or goes away
 // ends the run with that reason and the last time it reached; the bench itself never waits
 // longer than the lockstep timeout.
+// In real time (a firmware on its own clock: a board) there is no SYNC: every plant step is a
+// stop at its wall-clock deadline (bench/realtime_pacer.hpp); the firmware's frames carry their
+// arrival times, its commands apply at the next step, and a firmware silent for the realtime
+// silence timeout hangs.
 
 #include <cstdint>
+#include <optional>
+#include <string_view>
 #include <span>
 #include <vector>
 
 #include "bench/actuation.hpp"
+#include "bench/realtime_pacer.hpp"
 #include "bench/tap.hpp"
 #include "common/sim_time.hpp"
 #include "fault_injection/boundaries.hpp"
@@ -31,6 +38,9 @@ class LinkedFirmware;
 
 namespace hil::bench {
 
+enum class Timing : std::uint8_t { Lockstep, Realtime };
+std::span<const std::string_view> timingNames();  // "lockstep", "realtime"
+
 struct ClosedLoopDef {
   plant::PlantDef plant;
   sensors::SensorSuiteDef sensors;
@@ -38,6 +48,8 @@ struct ClosedLoopDef {
   std::uint64_t seed = 1;
   SimTime step = plant::kDefaultStep;
   fwif::LockstepOptions lockstep;
+  Timing timing = Timing::Lockstep;
+  RealtimeDef realtime;  // with Timing::Realtime
 };
 
 enum class LoopEnd : std::uint8_t {
@@ -55,6 +67,7 @@ struct StopRecord {
   SimTime t;
   std::vector<fwif::TimedFrame> to_firmware;  // each with its publish time (t in exact delivery)
   std::vector<fwif::CanFrame> from_firmware;
+  std::vector<SimTime> arrived;  // real time: when each of from_firmware arrived (lockstep: all at t)
   std::vector<DecodedFrame> decoded;
   std::vector<const fwif::CanFrame*> undecodable;
   std::span<const plant::PlantEvent> events;
@@ -84,12 +97,18 @@ class ClosedLoop {
   const FirmwareState& firmware() const { return state_; }
   const std::vector<plant::PlantEvent>& events() const { return events_; }  // every plant event so far
   const faults::FaultInjector& faults() const { return faults_; }
-  SimTime lastReached() const { return lockstep_.lastReached(); }
+  SimTime lastReached() const { return pacer_ ? reached_ : lockstep_.lastReached(); }
   std::uint64_t stops() const { return lockstep_.exchanges(); }
   const fwif::LockstepBench& lockstep() const { return lockstep_; }
+  bool realtime() const { return pacer_.has_value(); }
+  const RealtimePacer* pacer() const { return pacer_ ? &*pacer_ : nullptr; }  // real time only
 
  private:
+  LoopEnd runLockstep(SimTime end);
+  LoopEnd runRealtime(SimTime end);
   LoopEnd exchange(SimTime t);
+  LoopEnd realtimeStop(SimTime t);
+  void takeFirmwareFrames(SimTime t, bool apply);  // decodes stop_.from_firmware; applies its commands at t
   bool stopDue(SimTime t) const;
   bool notifyTaps();  // true: a tap ends the run
   void stepPlant();
@@ -97,7 +116,15 @@ class ClosedLoop {
   const fwif::Catalogue& catalogue_;
   plant::Plant plant_;
   sensors::SensorSuite sensors_;
+  fwif::Transport& link_;
   fwif::LockstepBench lockstep_;
+  std::optional<RealtimePacer> pacer_;  // real time: the wall clock's deadlines
+  std::vector<fwif::TimedFrame> arrivals_;  // real time: read before a deadline
+  std::vector<fwif::CanFrame> one_;         // real time: one arrival through the interceptors
+  std::vector<fwif::CanFrame> sending_;     // real time: the inputs due at a deadline
+  SimTime reached_ = SimTime::min();        // real time: the last stop completed
+  SimTime time_sync_, next_time_mark_ = SimTime::max();  // real time: TIME_MARKs with the bench's time
+  std::optional<fwif::CanFrame> start_reset_;             // real time: BENCH_CONTROL Reset before t = 0
   faults::FaultInjector faults_;
   faults::Boundaries boundaries_;
   std::vector<StopTap*> taps_;

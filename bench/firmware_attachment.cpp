@@ -13,6 +13,7 @@
 #include "firmware/targets/link/linked_firmware.hpp"
 #include "firmware_iface/cobs_transport.hpp"
 #include "firmware_iface/link_url.hpp"
+#include "firmware_iface/serial_port.hpp"
 #include "firmware_iface/slcan_transport.hpp"
 
 namespace hil::bench {
@@ -88,12 +89,24 @@ AttachedFirmware::AttachedFirmware(const FirmwareSpec& spec, const std::filesyst
     case FirmwareSpec::Kind::Reference: startInProcess(); break;
     case FirmwareSpec::Kind::Exec: startProgram(spec, out); break;
     case FirmwareSpec::Kind::Qemu: startQemu(spec.command, spec.link, out); break;
+    case FirmwareSpec::Kind::Board: attachBoard(spec.link); break;
   }
+}
+
+void AttachedFirmware::attachBoard(const std::string& url) {
+  try {
+    link_ = fwif::openTransport(url);  // socketcan://, slcan://, cobs://: a missing, busy or wrong device says so
+  } catch (const fwif::TransportError& e) {
+    throw ConfigError("link", e.what());
+  }
+  on_bus_ = true;
+  identity_ = "a board on " + url;
 }
 
 AttachedFirmware::~AttachedFirmware() {
   child_.reset();  // killed before its link goes
   if (!socket_path_.empty()) ::unlink(socket_path_.c_str());
+  if (pty_slave_ >= 0) ::close(pty_slave_);
 }
 
 void AttachedFirmware::startInProcess() {
@@ -123,7 +136,23 @@ std::string AttachedFirmware::openLink(const std::string& link) {
     on_bus_ = true;
     return link;
   }
-  throw ConfigError("link", "'" + link + "': an exec firmware attaches over unix or socketcan://");
+  if (link == "slcan://pty" || link == "cobs://pty") {  // a serial line as a board has it: the program opens the pty's slave
+    const bool slcan = link[0] == 's';
+    fwif::PtyPair pty;
+    try {
+      pty = fwif::openPtyPair(slcan ? "slcan" : "cobs");
+    } catch (const fwif::TransportError& e) {
+      throw ConfigError("link", e.what());
+    }
+    pty_slave_ = pty.slave;  // held open until the program has it, so the master sees no hang-up
+    if (slcan) {
+      link_ = std::make_unique<fwif::SlcanTransport>(pty.master, fwif::SlcanTransport::Role::Host, "slcan+pty://" + pty.name);
+      return "slcan://" + pty.name + "?role=device";
+    }
+    link_ = std::make_unique<fwif::CobsTransport>(pty.master, "cobs+pty://" + pty.name);
+    return "cobs://" + pty.name;
+  }
+  throw ConfigError("link", "'" + link + "': an exec firmware attaches over unix, socketcan://IFACE, slcan://pty or cobs://pty");
 }
 
 void AttachedFirmware::startProgram(const FirmwareSpec& spec, const std::filesystem::path& out) {
@@ -137,6 +166,20 @@ void AttachedFirmware::startProgram(const FirmwareSpec& spec, const std::filesys
   identity_ = spec.command + " over " + url;
   hash_ = fileHash(findProgram(argv[0]));
   if (listener_) awaitConnection(url);
+  if (auto* slcan = dynamic_cast<fwif::SlcanTransport*>(link_.get()); slcan != nullptr && pty_slave_ >= 0) awaitSlcanDevice(*slcan, url);
+}
+
+// The program opens the pty's slave when it is ready, and a device flushes what came before
+// (a serial port's stale bytes): the opening (C, Sn, O) is repeated until the device answers it.
+void AttachedFirmware::awaitSlcanDevice(fwif::SlcanTransport& slcan, const std::string& url) {
+  for (int waited = 0; waited < 100 && child_->running(); ++waited) {  // 10 s
+    slcan.openChannel();
+    for (const auto until = std::chrono::steady_clock::now() + 100ms; std::chrono::steady_clock::now() < until;)
+      slcan.receive(10ms);  // the replies; frames from before the run are not the run's
+    if (slcan.openingAnswered()) return;
+  }
+  failure_ = "the firmware on " + url + " never answered SLCAN's opening" + (child_->running() ? " within 10 s" : " (it exited)");
+  link_.reset();
 }
 
 void AttachedFirmware::awaitConnection(const std::string& url) {

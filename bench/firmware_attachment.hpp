@@ -3,7 +3,8 @@
 // reference firmware over inproc://, or a program started with the link's URL — listening on a
 // unix:// socket the bench creates (waiting up to 10 s for it to connect) or on a CAN bus
 // (socketcan://) — or an STM32F4 ELF under QEMU's netduinoplus2, its USART1 on a socket the
-// bench connects to, binary frames or SLCAN over it (docs/link_framing.md). A board goes here too. It knows what ran (in words,
+// bench connects to, binary frames or SLCAN over it (docs/link_framing.md) — or a board already
+// running on a link URL (socketcan://, slcan://, cobs://). It knows what ran (in words,
 // and the hash of its executable) and what its link needs from lockstep. On destruction a child
 // process is stopped before its link goes.
 
@@ -22,6 +23,9 @@
 
 namespace hil::fwlink {
 class LinkedFirmware;
+}
+namespace hil::fwif {
+class SlcanTransport;
 }
 
 namespace hil::bench {
@@ -52,8 +56,10 @@ class AttachedFirmware {
   void startInProcess();
   void startProgram(const FirmwareSpec& spec, const std::filesystem::path& out);
   void startQemu(const std::string& elf, const std::string& framing, const std::filesystem::path& out);
+  void attachBoard(const std::string& url);
   std::string openLink(const std::string& link);  // the URL the program is given
   void awaitConnection(const std::string& url);
+  void awaitSlcanDevice(fwif::SlcanTransport& slcan, const std::string& url);
 
   fwif::InprocHub hub_;
   std::unique_ptr<fwif::Transport> link_, firmware_end_;
@@ -65,6 +71,7 @@ class AttachedFirmware {
   std::uint64_t hash_ = 0;
   bool emulated_ = false;  // under QEMU: a slow first step (boot), bytes at the emulated USART's pace
   bool on_bus_ = false;
+  int pty_slave_ = -1;  // slcan://pty, cobs://pty: the slave's descriptor, closed with the attachment
 };
 
 }  // namespace hil::bench

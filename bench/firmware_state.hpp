@@ -17,6 +17,7 @@ struct DecodedFrame {
   fwif::Group group;
   fwif::GroupValues values;
   const fwif::CanFrame* frame;  // the frame itself, for evidence
+  SimTime at;                   // when it arrived: its stop in lockstep, its receive time in real time
 
   // The frame's values by name when it is of View's group (fwif::views::WheelCmd, …).
   template <class View>

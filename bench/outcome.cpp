@@ -57,7 +57,7 @@ Outcome classify(const RunSummary& run, const RunSummary* golden, double toleran
   switch (run.verdict) {
     case Verdict::Hang: return Outcome::Hang;
     case Verdict::Crash: return Outcome::Crash;
-    case Verdict::Error: return Outcome::Error;
+    case Verdict::Error: case Verdict::Inconclusive: return Outcome::Error;  // the bench could not judge it
     case Verdict::Pass: case Verdict::Fail: break;
   }
   if (std::find(run.failed_checks.begin(), run.failed_checks.end(), "safety") != run.failed_checks.end()) return Outcome::Unsafe;

@@ -40,13 +40,18 @@ std::string xmlEscape(const std::string& s) {
 std::string junitXml(const Scenario& s, const RunResult& r) {
   int failures = r.verdict == Verdict::Hang || r.verdict == Verdict::Crash ? 1 : 0;
   const int errors = r.verdict == Verdict::Error ? 1 : 0;
-  for (const CheckResult& c : r.checks) failures += c.passed ? 0 : 1;
+  int skipped = 0;
+  for (const CheckResult& c : r.checks) {
+    failures += c.failed() ? 1 : 0;
+    skipped += c.status == CheckStatus::Inconclusive ? 1 : 0;
+  }
   std::ostringstream x;
   const std::string suite = "hilbench." + s.name;
   x << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
-  x << "<testsuites tests=\"" << r.checks.size() + 1 << "\" failures=\"" << failures << "\" errors=\"" << errors << "\">\n";
+  x << "<testsuites tests=\"" << r.checks.size() + 1 << "\" failures=\"" << failures << "\" errors=\"" << errors << "\" skipped=\""
+    << skipped << "\">\n";
   x << "  <testsuite name=\"" << xmlEscape(suite) << "\" tests=\"" << r.checks.size() + 1 << "\" failures=\"" << failures
-    << "\" errors=\"" << errors << "\" time=\"" << r.wall_seconds << "\">\n";
+    << "\" errors=\"" << errors << "\" skipped=\"" << skipped << "\" time=\"" << r.wall_seconds << "\">\n";
   x << "    <properties><property name=\"seed\" value=\"" << s.loop.seed << "\"/><property name=\"scenario_hash\" value=\""
     << hexHash(s.hash) << "\"/><property name=\"firmware\" value=\"" << xmlEscape(r.firmware) << "\"/></properties>\n";
   x << "    <testcase classname=\"" << xmlEscape(suite) << "\" name=\"firmware_alive\">";
@@ -56,11 +61,13 @@ std::string junitXml(const Scenario& s, const RunResult& r) {
   x << "</testcase>\n";
   for (const CheckResult& c : r.checks) {
     x << "    <testcase classname=\"" << xmlEscape(suite) << "\" name=\"" << xmlEscape(c.name) << "\">";
-    if (!c.passed) {
-      x << "<failure message=\"" << xmlEscape(c.summary) << "\">" << xmlEscape("budget: " + c.budget) << "\n";
+    if (!c.passed()) {  // failed, or inconclusive: JUnit's skipped, with the reason
+      const char* tag = c.failed() ? "failure" : "skipped";
+      const std::string message = c.failed() ? c.summary : "inconclusive: the bench was late; " + c.summary;
+      x << "<" << tag << " message=\"" << xmlEscape(message) << "\">" << xmlEscape("budget: " + c.budget) << "\n";
       for (const Evidence& e : c.evidence)
         x << xmlEscape(formatSeconds(e.t) + ": " + e.what + (e.frame.empty() ? "" : " [" + e.frame + "]")) << "\n";
-      x << "</failure>";
+      x << "</" << tag << ">";
     }
     x << "<system-out>" << xmlEscape(c.summary) << "</system-out></testcase>\n";
   }
@@ -76,8 +83,18 @@ std::string verdictTable(const Scenario& s, const RunResult& r) {
                                       : "%s (seed %llu): %.1f s simulated in %.2f s wall (%.0fx)\n",
                 s.name.c_str(), static_cast<unsigned long long>(s.loop.seed), r.reached.toSeconds(), r.wall_seconds, rtf);
   t << b;
-  std::snprintf(b, sizeof b, "  lockstep %s, %llu stops (%.0f per simulated s)\n", r.delivery.c_str(),
-                static_cast<unsigned long long>(r.stops), r.reached.toSeconds() > 0 ? static_cast<double>(r.stops) / r.reached.toSeconds() : 0.0);
+  if (const auto& bt = r.bench_timing) {
+    std::snprintf(b, sizeof b,
+                  "  realtime: bench lateness p50 %.0f / p99 %.0f / max %.0f us (own work per step p99 %.0f / max %.0f us); %llu of %llu "
+                  "steps over the %.0f us budget, %llu deadlines missed; %s\n",
+                  bt->step_p50_us, bt->step_p99_us, bt->step_max_us, bt->work_p99_us, bt->work_max_us,
+                  static_cast<unsigned long long>(bt->late_steps),
+                  static_cast<unsigned long long>(bt->steps), static_cast<double>(bt->budget.count()),
+                  static_cast<unsigned long long>(bt->missed), bt->scheduling.c_str());
+  } else {
+    std::snprintf(b, sizeof b, "  lockstep %s, %llu stops (%.0f per simulated s)\n", r.delivery.c_str(),
+                  static_cast<unsigned long long>(r.stops), r.reached.toSeconds() > 0 ? static_cast<double>(r.stops) / r.reached.toSeconds() : 0.0);
+  }
   t << b;
   if (r.link_stats.bytes_sent > 0 && r.reached.toSeconds() > 0) {  // a serial line: its bytes bound an emulated run
     const double per_s = 1e-3 / r.reached.toSeconds();
@@ -91,7 +108,7 @@ std::string verdictTable(const Scenario& s, const RunResult& r) {
     for (const std::string& w : r.dbc_warnings) t << "              " << w << "\n";
   }
   for (const CheckResult& c : r.checks) {
-    std::snprintf(b, sizeof b, "  %-4s %-10s ", c.passed ? "ok" : "FAIL", c.name.c_str());
+    std::snprintf(b, sizeof b, "  %-4s %-10s ", c.passed() ? "ok" : (c.failed() ? "FAIL" : "INCONCLUSIVE"), c.name.c_str());
     t << b << c.summary << "\n";
     for (const Evidence& e : c.evidence) t << "              " << formatSeconds(e.t) << ": " << e.what << (e.frame.empty() ? "" : "  [" + e.frame + "]") << "\n";
   }

@@ -22,8 +22,11 @@ Verdict loopVerdict(LoopEnd end, bool interrupted, const Scenario& s, SimTime re
                     std::string& reason) {
   switch (end) {
     case LoopEnd::FirmwareHang:
-      reason = "the firmware stopped answering: no STEP_DONE within " + std::to_string(s.loop.lockstep.step_timeout.count()) +
-               " ms after SYNC; last time reached " + formatSeconds(reached);
+      reason = s.loop.timing == Timing::Realtime
+                   ? "the firmware fell silent: no frame for " + formatSeconds(s.loop.realtime.silence_timeout)
+                   : "the firmware stopped answering: no STEP_DONE within " + std::to_string(s.loop.lockstep.step_timeout.count()) +
+                         " ms after SYNC";
+      reason += "; last time reached " + formatSeconds(reached);
       return Verdict::Hang;
     case LoopEnd::FirmwareGone: reason = "the firmware went away (link closed) after " + formatSeconds(reached); return Verdict::Crash;
     case LoopEnd::LinkError: reason = "the link failed (errno " + std::to_string(link.stats().last_errno) + ")"; return Verdict::Error;
@@ -36,14 +39,23 @@ Verdict loopVerdict(LoopEnd end, bool interrupted, const Scenario& s, SimTime re
   return Verdict::Pass;
 }
 
-// Pass unless a check failed; the reason names the failed checks.
+// Fail when a check failed (the reason names them); else inconclusive when a check could not
+// judge because the bench was late (naming those); else pass.
 void judgeChecks(RunResult& r) {
-  for (const CheckResult& c : r.checks)
-    if (!c.passed) {
-      r.verdict = Verdict::Fail;
-      r.reason += (r.reason.empty() ? "failed: " : ", ") + c.name;
-    }
-  if (r.verdict == Verdict::Pass) r.reason = "all " + std::to_string(r.checks.size()) + " checks passed";
+  std::string failed, inconclusive;
+  for (const CheckResult& c : r.checks) {
+    if (c.failed()) failed += (failed.empty() ? "" : ", ") + c.name;
+    if (c.status == CheckStatus::Inconclusive) inconclusive += (inconclusive.empty() ? "" : ", ") + c.name;
+  }
+  if (!failed.empty()) {
+    r.verdict = Verdict::Fail;
+    r.reason = "failed: " + failed + (inconclusive.empty() ? "" : "; inconclusive: " + inconclusive);
+  } else if (!inconclusive.empty()) {
+    r.verdict = Verdict::Inconclusive;
+    r.reason = "inconclusive (the bench was late): " + inconclusive;
+  } else {
+    r.reason = "all " + std::to_string(r.checks.size()) + " checks passed";
+  }
 }
 
 double secondsSince(std::chrono::steady_clock::time_point start) {
@@ -83,6 +95,13 @@ struct NmeaOutput {
 
 RunResult runScenario(const Scenario& s, const RunOptions& opt) {
   const auto wall_start = std::chrono::steady_clock::now();
+  using Kind = FirmwareSpec::Kind;
+  const bool own_clock = s.firmware.kind == Kind::Exec || s.firmware.kind == Kind::Board;
+  if (s.loop.timing == Timing::Realtime && !own_clock)  // checked here: --firmware may set it
+    throw ConfigError("timing", "realtime needs a firmware on its own clock (exec:PROGRAM, e.g. hil_fw_host --free-running, or a "
+                                "board on its link); the in-process reference and the QEMU image run in lockstep only");
+  if (s.firmware.kind == Kind::Board && s.loop.timing != Timing::Realtime)
+    throw ConfigError("timing", "a board keeps its own time: run it with timing: realtime (--realtime)");
   RunResult r;
   if (!opt.out.empty()) std::filesystem::create_directories(opt.out);
   LoadedCatalogue loaded = loadCatalogue(s.catalogue);
@@ -125,7 +144,8 @@ RunResult runScenario(const Scenario& s, const RunOptions& opt) {
   progress.reset();
   r.reached = std::max(loop.lastReached(), SimTime::zero());  // min(): no step completed
   r.stops = loop.stops();
-  r.delivery = describeDelivery(loop.lockstep());
+  r.delivery = loop.realtime() ? "none (realtime)" : describeDelivery(loop.lockstep());
+  if (loop.pacer() != nullptr) r.bench_timing = loop.pacer()->timing();
   r.time_marks = loop.lockstep().timeMarks();
   r.link = firmware.link().url();
   r.link_stats = firmware.link().stats();

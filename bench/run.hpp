@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "bench/checks/check.hpp"
+#include "bench/realtime_pacer.hpp"
 #include "bench/scenario.hpp"
 #include "bench/taps/trajectory_tap.hpp"
 #include "bench/verdict.hpp"
@@ -43,6 +44,7 @@ struct RunResult {
     std::uint64_t written = 0, dropped = 0;       // sentences
   };
   std::optional<Nmea> nmea;                       // the GNSS's NMEA output, when the scenario had one
+  std::optional<BenchTiming> bench_timing;        // a realtime run: the bench's own lateness
 };
 
 struct RunOptions {

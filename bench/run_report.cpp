@@ -20,7 +20,7 @@ OrderedJson checkJson(const CheckResult& c) {
   for (const Evidence& ev : c.evidence) e.push_back({{"t_s", ev.t.toSeconds()}, {"what", ev.what}, {"frame", ev.frame}});
   OrderedJson m = OrderedJson::object();
   for (const auto& [k, v] : c.metrics) m[k] = v;
-  return {{"name", c.name}, {"passed", c.passed}, {"budget", c.budget}, {"summary", c.summary}, {"evidence", e}, {"metrics", m}};
+  return {{"name", c.name}, {"passed", c.passed()}, {"status", toString(c.status)}, {"budget", c.budget}, {"summary", c.summary}, {"evidence", e}, {"metrics", m}};
 }
 
 OrderedJson faultsJson(const std::vector<faults::AppliedWindow>& windows) {
@@ -63,7 +63,10 @@ std::set<std::string> readChecks(const Fields& top, RunSummary& out) {
     const Fields c{checks[i], top.file, "checks[" + std::to_string(i) + "]."};
     const std::string name = c.string("name");
     ran.insert(name);
-    if (!c.boolean("passed")) out.failed_checks.push_back(name);
+    // A report from before `status` has `passed` only; an inconclusive check did not fail.
+    const bool passed = c.boolean("passed");
+    const bool failed = c.j.contains("status") ? c.string("status") == "failed" : !passed;
+    if (failed) out.failed_checks.push_back(name);
     for (const auto& [k, v] : c.object("metrics").items()) {
       if (!v.is_number() && !v.is_null()) c.fail("metrics." + k, "expected a number");
       out.metrics[name + "." + k] = v.is_null() ? std::numeric_limits<double>::quiet_NaN() : v.get<double>();
@@ -98,8 +101,21 @@ std::string reportJson(const Scenario& s, const RunResult& r) {
   j["sim_time_s"] = r.reached.toSeconds();
   j["wall_time_s"] = r.wall_seconds;
   j["real_time_factor"] = realTimeFactor(r);
+  j["timing"] = r.bench_timing ? "realtime" : "lockstep";
   j["lockstep_stops"] = r.stops;
   j["lockstep"] = {{"delivery", r.delivery}, {"time_marks", r.time_marks}};
+  if (const auto& b = r.bench_timing)  // the bench's own lateness: what a realtime verdict rests on
+    j["bench_timing"] = {{"steps", b->steps},
+                         {"frames_sent", b->frames},
+                         {"lateness_budget_us", b->budget.count()},
+                         {"late_steps", b->late_steps},
+                         {"missed_deadlines", b->missed},
+                         {"step_lateness_us", {{"p50", b->step_p50_us}, {"p99", b->step_p99_us}, {"max", b->step_max_us}}},
+                         {"frame_lateness_us", {{"p50", b->frame_p50_us}, {"p99", b->frame_p99_us}, {"max", b->frame_max_us}}},
+                         {"work_per_step_us", {{"p50", b->work_p50_us}, {"p99", b->work_p99_us}, {"max", b->work_max_us}}},
+                         {"scheduling", b->scheduling},
+                         {"frames_before_start", b->before_start},
+                         {"reset_before_start", b->reset_before_start}};
   if (r.nmea) j["gnss_nmea"] = {{"port", r.nmea->port}, {"sentences_written", r.nmea->written}, {"sentences_dropped", r.nmea->dropped}};
   const fwif::TransportStats& l = r.link_stats;
   j["link"] = {{"url", r.link},

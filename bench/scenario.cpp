@@ -60,7 +60,12 @@ std::string FirmwareSpec::fromText(const std::string& text, FirmwareSpec& out) {
     out.command = text.substr(5);
     return "";
   }
-  return "expected 'reference', 'exec:PATH [ARGS…]' or 'qemu:ELF', got '" + text + "'";
+  if (text == "board") {
+    out.kind = Kind::Board;
+    out.command.clear();
+    return "";
+  }
+  return "expected 'reference', 'exec:PATH [ARGS…]', 'qemu:ELF' or 'board', got '" + text + "'";
 }
 
 std::string FirmwareSpec::toText() const {
@@ -68,6 +73,7 @@ std::string FirmwareSpec::toText() const {
     case Kind::Reference: return "reference";
     case Kind::Exec: return "exec:" + command;
     case Kind::Qemu: return "qemu:" + command;
+    case Kind::Board: return "board";
   }
   return "reference";
 }
@@ -85,7 +91,9 @@ void Scenario::validate() const {
   v.check(end_after_standby >= SimTime::zero(), "end_after_standby", "must be >= 0");
   v.check(loop.lockstep.step_timeout.count() > 0, "lockstep.step_timeout", "must be at least 1 ms");
   const std::string& link = firmware.link;
-  if (firmware.kind == FirmwareSpec::Kind::Qemu)
+  if (firmware.kind == FirmwareSpec::Kind::Board)
+    v.check(link.find("://") != std::string::npos, "link", "a board is on a link URL: socketcan://can0, slcan:///dev/ttyACM0, cobs:///dev/ttyUSB0");
+  else if (firmware.kind == FirmwareSpec::Kind::Qemu)
     v.check(link.empty() || link == "cobs" || link == "slcan", "link", "a qemu firmware's USART speaks cobs (the default) or slcan");
   else
     v.check(link.empty() || link == "unix" || link.rfind("unix?", 0) == 0 || link.find("://") != std::string::npos, "link",
@@ -96,6 +104,7 @@ void Scenario::validate() const {
             "must be shorter than end_after_standby, or motion after Standby is never checked");
   loop.plant.validate("plant");
   loop.sensors.validate("sensors");
+  loop.realtime.validate("realtime");
 }
 
 Scenario parseScenario(std::string_view yaml, const std::string& file, const std::filesystem::path& dir) {

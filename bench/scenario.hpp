@@ -17,15 +17,16 @@
 namespace hil::bench {
 
 struct FirmwareSpec {
-  enum class Kind : std::uint8_t { Reference, Exec, Qemu };
+  enum class Kind : std::uint8_t { Reference, Exec, Qemu, Board };  // Board: no program, only its link (real time)
   Kind kind = Kind::Reference;  // the in-process reference firmware (inproc://)
   std::string command;          // Exec: a command line; "{link}" becomes the link URL (else it is appended). Qemu: the ELF
   std::string link;             // "": the kind's own. Exec: "unix" (a socket the bench creates, the default) or a
                                 // full link URL. Qemu: the USART's framing, "cobs" (the default) or "slcan"
 
-  // "reference", "exec:PROGRAM ARGS…" (the link is a key of its own) or "qemu:ELF" (an STM32F4
-  // image under QEMU's netduinoplus2, frames on its USART1): the reason the text is
-  // not one ("" when it is), and back.
+  // "reference", "exec:PROGRAM ARGS…" (the link is a key of its own), "qemu:ELF" (an STM32F4
+  // image under QEMU's netduinoplus2, frames on its USART1) or "board" (a device already
+  // running on the link URL: socketcan://can0, slcan:///dev/ttyACM0, cobs:///dev/ttyUSB0): the
+  // reason the text is not one ("" when it is), and back.
   static std::string fromText(const std::string& text, FirmwareSpec& out);
   std::string toText() const;
 };
@@ -54,10 +55,14 @@ struct Scenario {
     a.field("seed", loop.seed, "", "every random stream of the run derives from it");
     a.field("duration", duration, "", "simulated; the run also ends end_after_standby after Standby");
     a.field("end_after_standby", end_after_standby, "", "how long to watch a robot that reports Standby");
-    a.field("firmware", firmware, "", "reference (in-process), exec:PROGRAM ARGS ({link}: the link's URL) or qemu:ELF (STM32F4 under QEMU)");
+    a.field("firmware", firmware, "",
+            "reference (in-process), exec:PROGRAM ARGS ({link}: the link's URL), qemu:ELF (STM32F4 under QEMU) or board (a device on `link`, real time)");
     a.field("link", firmware.link, "",
-            "exec: unix (default), unix?spin_us=50 (both ends spin), socketcan://vcan0; qemu: the USART's framing, cobs (default) or slcan");
+            "exec: unix (default), unix?spin_us=50 (both ends spin), socketcan://vcan0, slcan://pty or cobs://pty (a serial line, the program opens its slave); qemu: the USART's framing, cobs (default) or slcan");
     a.section("catalogue", catalogue, "the firmware's messages: its DBC and signal map");
+    a.choice("timing", loop.timing, timingNames(),
+             "lockstep (the bench owns time: SYNC/STEP_DONE) or realtime (wall-clock deadlines, for a board or a free-running firmware)");
+    a.section("realtime", loop.realtime, "the bench's own timing in a realtime run");
     a.section("lockstep", "the lockstep protocol", [&](auto& l) {
       l.field("step_timeout", loop.lockstep.step_timeout, "", "wall-clock wait for STEP_DONE before the verdict is hang");
       l.choice("delivery", loop.lockstep.delivery, fwif::deliveryNames(),

@@ -17,6 +17,8 @@
 
 namespace hil::bench {
 
+class BenchLateness;
+
 struct Observation {
   SimTime t;
   const plant::Truth& truth;                           // at t
@@ -28,6 +30,8 @@ struct Observation {
   const FirmwareState& firmware;                       // the loop's decoded state after this stop
   SimTime wakeup = SimTime::max();                     // when the firmware asked to run next (max: not asked)
   bool latched = false;                                // to_firmware went latched (publish times ≤ t), not each at its time
+  const BenchLateness* bench = nullptr;                // real time: where the bench itself was late (lockstep: nullptr)
+  std::span<const SimTime> arrived;                    // real time: when each of `received` arrived (lockstep: empty, all at t)
 };
 
 class StopTap {

@@ -5,7 +5,7 @@
 namespace hil::bench {
 namespace {
 
-constexpr std::array<std::string_view, 5> kNames = {"pass", "fail", "hang", "crash", "error"};
+constexpr std::array<std::string_view, 6> kNames = {"pass", "fail", "hang", "crash", "error", "inconclusive"};
 
 }  // namespace
 
@@ -17,6 +17,14 @@ std::optional<Verdict> verdictNamed(std::string_view name) {
   return std::nullopt;
 }
 
-int exitStatus(Verdict v) { return v == Verdict::Pass ? 0 : (v == Verdict::Error ? 3 : 1); }
+int exitStatus(Verdict v) {
+  switch (v) {
+    case Verdict::Pass: return 0;
+    case Verdict::Error: return 3;
+    case Verdict::Inconclusive: return 4;
+    case Verdict::Fail: case Verdict::Hang: case Verdict::Crash: break;
+  }
+  return 1;
+}
 
 }  // namespace hil::bench

@@ -19,6 +19,7 @@ class ByteStreamTransport : public Transport {
   ByteStreamTransport& operator=(const ByteStreamTransport&) = delete;
 
   Received receive(std::chrono::microseconds timeout) final;
+  int readableFd() const final { return fd_; }
   const std::string& url() const final { return url_; }
   const TransportStats& stats() const final { return stats_; }
 

@@ -4,6 +4,8 @@
 #include <cstring>
 
 #include <fcntl.h>
+#include <pty.h>
+#include <sys/file.h>
 #include <termios.h>
 #include <unistd.h>
 
@@ -42,6 +44,12 @@ int openSerialPort(const std::string& path, long baud, const std::string& scheme
     ::close(fd);
     throw TransportError(name + ": not a serial device or pty");
   }
+  // A second program on the same line (another bench, slcand) would take half of its bytes.
+  if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+    const int err = errno;
+    ::close(fd);
+    throw TransportError(name + (err == EWOULDBLOCK ? ": busy: another process holds it (flock)" : ": flock: " + std::string(std::strerror(err))));
+  }
   ::cfmakeraw(&t);
   t.c_cflag |= CLOCAL | CREAD | CS8;
   t.c_cflag &= ~static_cast<tcflag_t>(CSTOPB | PARENB | CRTSCTS);
@@ -57,6 +65,22 @@ int openSerialPort(const std::string& path, long baud, const std::string& scheme
   }
   ::tcflush(fd, TCIOFLUSH);
   return fd;
+}
+
+PtyPair openPtyPair(const std::string& scheme) {
+  PtyPair p;
+  char name[256] = {};
+  if (::openpty(&p.master, &p.slave, name, nullptr, nullptr) != 0)
+    throw TransportError(scheme + ": cannot open a pseudo-terminal: " + std::strerror(errno));
+  termios tio{};
+  ::tcgetattr(p.slave, &tio);
+  ::cfmakeraw(&tio);
+  ::tcsetattr(p.slave, TCSANOW, &tio);
+  ::fcntl(p.master, F_SETFL, ::fcntl(p.master, F_GETFL) | O_NONBLOCK);
+  ::fcntl(p.master, F_SETFD, FD_CLOEXEC);
+  ::fcntl(p.slave, F_SETFD, FD_CLOEXEC);
+  p.name = name;
+  return p;
 }
 
 }  // namespace hil::fwif

@@ -16,15 +16,19 @@ SlcanTransport::SlcanTransport(const LinkUrl& url) : ByteStreamTransport(url.tex
   const int code = slcanBitrateCode(bitrate);
   if (code < 0) throw ConfigError("link", "'" + url.text + "': SLCAN has no code for bitrate " + std::to_string(bitrate));
   adopt(openSerialPort(url.target, baud, "slcan"));
-  if (role_ == Role::Host) {
-    // Close whatever was open, set the bit rate, open: as slcand does. Replies are read later.
-    if (writeBytes("C\rS" + std::to_string(code) + "\rO\r") != IoStatus::Ok) {
-      closeLine();
-      throw TransportError(url.text + ": cannot write to the adapter");
-    }
-    open_ = true;
-    opening_replies_ = 3;  // C may be refused (BELL) by a closed adapter; that is no error
+  if (role_ == Role::Host && openChannel(bitrate) != IoStatus::Ok) {
+    closeLine();
+    throw TransportError(url.text + ": cannot write to the adapter");
   }
+}
+
+IoStatus SlcanTransport::openChannel(long bitrate) {
+  // Close whatever was open, set the bit rate, open: as slcand does. Replies are read later.
+  const IoStatus s = writeBytes("C\rS" + std::to_string(slcanBitrateCode(bitrate)) + "\rO\r");
+  if (s != IoStatus::Ok) return s;
+  open_ = true;
+  opening_replies_ = 3;  // C may be refused (BELL) by a closed adapter; that is no error
+  return s;
 }
 
 SlcanTransport::SlcanTransport(int fd, Role role, std::string url)

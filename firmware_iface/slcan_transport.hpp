@@ -26,6 +26,11 @@ class SlcanTransport final : public ByteStreamTransport {
   IoStatus send(const CanFrame& frame) override;
   IoStatus sendAll(std::span<const CanFrame> frames) override;
   bool channelOpen() const { return open_; }
+  // Host over a descriptor: opens the device's channel at `bitrate` (C, Sn, O, as slcand does);
+  // the replies are read with the frames. Not an adapter that is already open (QEMU's USART).
+  IoStatus openChannel(long bitrate = 1000000);
+  // The device has answered every command of the last opening (read with the frames).
+  bool openingAnswered() const { return opening_replies_ == 0; }
 
  private:
   void consume(std::string_view bytes) override;

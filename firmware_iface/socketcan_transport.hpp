@@ -21,6 +21,7 @@ class SocketCanTransport final : public Transport {
 
   IoStatus send(const CanFrame& frame) override;
   Received receive(std::chrono::microseconds timeout) override;
+  int readableFd() const override { return fd_; }
   const std::string& url() const override { return url_; }
   const TransportStats& stats() const override { return stats_; }
 

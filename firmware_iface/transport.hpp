@@ -56,6 +56,10 @@ class Transport {
   }
   // Waits at most `timeout` for one frame; zero polls.
   virtual Received receive(std::chrono::microseconds timeout) = 0;
+  // A descriptor that polls readable when a frame may have come (receive(0) takes it), for a
+  // caller that waits on it beside a timer (real-time pacing); -1: none, wait with receive().
+  // Frames the link has already read in a batch do not make it readable: drain receive(0) first.
+  virtual int readableFd() const { return -1; }
   virtual const std::string& url() const = 0;
   virtual const TransportStats& stats() const = 0;
 };

@@ -34,6 +34,7 @@ class UnixTransport final : public Transport {
   IoStatus send(const CanFrame& frame) override;
   IoStatus sendAll(std::span<const CanFrame> frames) override;
   Received receive(std::chrono::microseconds timeout) override;
+  int readableFd() const override { return fd_; }
   const std::string& url() const override { return url_; }
   const TransportStats& stats() const override { return stats_; }
   int fd() const { return fd_; }

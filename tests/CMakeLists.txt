@@ -181,7 +181,8 @@ hil_add_test(hil_firmware_tests
 
 hil_add_test(hil_bench_tests
   SOURCES bench/checks_test.cpp bench/closed_loop_test.cpp bench/delivery_test.cpp bench/estimator_test.cpp bench/map_check_test.cpp
-          bench/nmea_test.cpp bench/oracle_checks_test.cpp bench/run_report_test.cpp bench/run_test.cpp bench/scenario_test.cpp
+          bench/nmea_test.cpp bench/oracle_checks_test.cpp bench/realtime_test.cpp bench/run_report_test.cpp bench/run_test.cpp
+          bench/scenario_test.cpp
   DEPS hil::bench hil::firmware_link
   LABELS bench)
 hil_add_program(hil_scripted_firmware SOURCES bench/scripted_firmware.cpp DEPS hil::firmware_link CLI11::CLI11)
@@ -243,6 +244,15 @@ add_test(NAME HilbenchCommandLineReportsAndExitStatuses
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench/cli_test.sh $<TARGET_FILE:hilbench> ${PROJECT_SOURCE_DIR}
           $<TARGET_FILE:hil_scripted_firmware>)
 set_tests_properties(HilbenchCommandLineReportsAndExitStatuses PROPERTIES LABELS bench)
+
+# Real time (issue 16): smoke.yaml on the wall clock against hil_fw_host --free-running over
+# unix:// and a pty with SLCAN, and a stalled bench giving inconclusive timing checks. Serial:
+# it measures timing, so it runs with the machine to itself (about 5 minutes).
+add_test(NAME RealtimeRunsAgainstAFreeRunningFirmwarePassAndAStalledBenchIsInconclusive
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench/realtime/check_realtime.sh $<TARGET_FILE:hilbench> $<TARGET_FILE:hil_fw_host>
+          ${PROJECT_SOURCE_DIR})
+set_tests_properties(RealtimeRunsAgainstAFreeRunningFirmwarePassAndAStalledBenchIsInconclusive PROPERTIES
+  LABELS "bench;realtime" RUN_SERIAL TRUE TIMEOUT 900)
 
 # Every shipped scenario and the mutation suite's own, seeds 1-10, with the reference firmware
 # (about a minute on 2 cores): the checks' budgets must hold for the firmware they were set from.

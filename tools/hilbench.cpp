@@ -51,9 +51,9 @@ std::string safeName(std::string name) {
 }
 
 struct RunArgs {
-  std::string scenario, out, firmware, link, duration, delivery;
+  std::string scenario, out, firmware, link, duration, delivery, test_stall;
   std::uint64_t seed = 0;
-  bool seed_given = false, quiet = false, json = false, exit_with_parent = false;
+  bool seed_given = false, quiet = false, json = false, exit_with_parent = false, realtime = false;
 };
 
 struct CampaignArgs {
@@ -160,6 +160,13 @@ Scenario load(const RunArgs& a) {
     if (it == names.end()) throw hil::ConfigError("--delivery", "expected declared, exact or latched, not '" + a.delivery + "'");
     s.loop.lockstep.delivery = static_cast<hil::fwif::Delivery>(it - names.begin());
   }
+  if (a.realtime) s.loop.timing = hil::bench::Timing::Realtime;
+  if (!a.test_stall.empty()) {  // "AT+FOR": the bench sleeps FOR at its stop for AT (a test of the lateness accounting)
+    const std::size_t plus = a.test_stall.find('+');
+    if (plus == std::string::npos || !hil::config::parseDuration(a.test_stall.substr(0, plus), s.loop.realtime.test_stall_at) ||
+        !hil::config::parseDuration(a.test_stall.substr(plus + 1), s.loop.realtime.test_stall))
+      throw hil::ConfigError("--test-bench-stall", "expected AT+FOR, e.g. '5 s+30 ms'");
+  }
   s.validate();
   return s;
 }
@@ -185,7 +192,7 @@ int check(const std::string& path) {
   std::printf("%s: ok — %zu balls listed + %d scattered, %.0f s, seed %llu, firmware %s\n", s.name.c_str(),
               s.loop.plant.balls.size(), s.loop.plant.scatter.count, s.duration.toSeconds(),
               static_cast<unsigned long long>(s.loop.seed),
-              s.firmware.kind == FirmwareSpec::Kind::Reference ? "reference (in-process)" : s.firmware.command.c_str());
+              s.firmware.kind == FirmwareSpec::Kind::Reference ? "reference (in-process)" : s.firmware.toText().c_str());
   return 0;
 }
 
@@ -204,6 +211,8 @@ int main(int argc, char** argv) {
   r->add_option("--link", a.link, "exec firmware: unix (default) or socketcan://IFACE; qemu: cobs (default) or slcan");
   r->add_option("--duration", a.duration, "override the simulated duration, e.g. '60 s'");
   r->add_option("--delivery", a.delivery, "override lockstep.delivery: declared, exact or latched (docs/lockstep.md)");
+  r->add_flag("--realtime", a.realtime, "timing: realtime — wall-clock deadlines for a firmware on its own clock (a board)");
+  r->add_option("--test-bench-stall", a.test_stall, "test-only: the bench sleeps FOR at AT in a realtime run ('5 s+30 ms')")->group("");
   r->add_flag("-q,--quiet", a.quiet, "no progress and no table; the exit status says it");
   r->add_flag("--json", a.json, "print report.json to stdout");
   r->add_flag("--exit-with-parent", a.exit_with_parent, "end when the parent process does (campaign workers)")->group("");

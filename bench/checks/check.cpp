@@ -4,9 +4,33 @@
 
 namespace hil::bench {
 
+std::string_view toString(CheckStatus s) {
+  switch (s) {
+    case CheckStatus::Passed: return "passed";
+    case CheckStatus::Failed: return "failed";
+    case CheckStatus::Inconclusive: return "inconclusive";
+  }
+  return "?";
+}
+
 void fail(CheckResult& r, SimTime t, std::string what, const fwif::CanFrame* frame) {
-  r.passed = false;
-  if (r.evidence.size() < kMaxEvidence) r.evidence.push_back({t, std::move(what), frame ? fwif::toCandump(*frame) : ""});
+  r.status = CheckStatus::Failed;
+  Evidence e{t, std::move(what), frame ? fwif::toCandump(*frame) : ""};
+  if (r.evidence.size() < kMaxEvidence) {
+    r.evidence.push_back(std::move(e));
+    return;
+  }
+  // Full: a failure takes the place of the last inconclusive moment, so the evidence shows why it failed.
+  for (auto it = r.evidence.rbegin(); it != r.evidence.rend(); ++it)
+    if (it->excused) {
+      *it = std::move(e);
+      return;
+    }
+}
+
+void inconclusive(CheckResult& r, SimTime t, const std::string& what, const std::string& late) {
+  if (r.status == CheckStatus::Passed) r.status = CheckStatus::Inconclusive;
+  if (r.evidence.size() < kMaxEvidence) r.evidence.push_back({t, what + ", not judged: " + late, "", true});
 }
 
 double quantileMs(const std::vector<std::int64_t>& sorted_us, double q) {

@@ -8,6 +8,7 @@
 #include <memory>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "bench/tap.hpp"
@@ -33,15 +34,24 @@ struct Evidence {
   SimTime t;
   std::string what;   // "interval 8.000 ms", "serve started 2.31 m from the clearing point"
   std::string frame;  // candump text of the frame concerned, if any
+  bool excused = false;  // an inconclusive moment (the bench was late), not a failure
 };
+
+// A real-time run's bench can be late itself (descheduled, a slow step); a timing check that
+// measured across such a moment cannot blame the firmware: Inconclusive, with that evidence.
+enum class CheckStatus : std::uint8_t { Passed, Failed, Inconclusive };
+std::string_view toString(CheckStatus s);  // "passed", "failed", "inconclusive"
 
 struct CheckResult {
   std::string name;
-  bool passed = true;
+  CheckStatus status = CheckStatus::Passed;
   std::string budget;                      // what was required, in words
   std::string summary;                     // what was measured, in words
   std::vector<Evidence> evidence;          // the first failures (capped)
   std::map<std::string, double> metrics;   // measured values for the report
+
+  bool passed() const { return status == CheckStatus::Passed; }
+  bool failed() const { return status == CheckStatus::Failed; }
 };
 
 class Check : public StopTap {
@@ -70,6 +80,9 @@ double quantileMs(const std::vector<std::int64_t>& sorted_us, double q);
 
 // Adds evidence and marks the result failed (keeping at most kMaxEvidence items).
 void fail(CheckResult& r, SimTime t, std::string what, const fwif::CanFrame* frame = nullptr);
+// Adds evidence and marks a result that has not failed inconclusive: what would have failed it
+// was measured while the bench itself was late (`late` says how, from Observation::bench).
+void inconclusive(CheckResult& r, SimTime t, const std::string& what, const std::string& late);
 std::string formatSeconds(SimTime t);  // "12.345 s"
 
 }  // namespace hil::bench

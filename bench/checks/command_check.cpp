@@ -1,11 +1,14 @@
 // Command validity: every wheel target finite and within the motors' speed, and the forward
-// and angular acceleration implied by successive commands within their budgets.
+// and angular acceleration implied by successive commands (at their arrival times, at least a
+// DBC cycle apart) within their budgets.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
 #include "bench/checks/command_check.hpp"
 
 #include "common/error.hpp"
+#include "firmware_iface/catalogue.hpp"
 #include "common/units.hpp"
 #include "plant/plant_def.hpp"
 
@@ -14,8 +17,9 @@ namespace {
 
 class CommandCheck final : public Check {
  public:
-  CommandCheck(const CommandCheckDef& def, const plant::PlantDef& plant)
+  CommandCheck(const CommandCheckDef& def, const plant::PlantDef& plant, const fwif::Catalogue& catalogue)
       : def_(def), rpm_to_ms_(2.0 * kPi / 60.0 * plant.chassis.wheel_radius), track_(plant.chassis.track_width) {
+    if (const fwif::Message* m = catalogue.messageOf(fwif::Group::WheelCmd)) cycle_ = SimTime::ms(std::max(0, catalogue.dbc().cycleTimeMs(*m)));
     r_.name = "commands";
     char b[160];
     std::snprintf(b, sizeof b, "wheel targets finite, |rpm| <= %.1f, forward acceleration <= %.2f m/s^2, angular <= %.2f rad/s^2",
@@ -40,8 +44,10 @@ class CommandCheck final : public Check {
         fail(r_, o.t, b, d.frame);
       }
       const double v = 0.5 * (l + r) * rpm_to_ms_, omega = (r - l) * rpm_to_ms_ / track_;
-      if (have_last_ && o.t > last_t_) {
-        const double dt = (o.t - last_t_).toSeconds();
+      if (have_last_ && d.at > last_t_) {
+        // At least the DBC cycle: on a real link arrival jitter would read as acceleration (the
+        // cycles check judges the timing).
+        const double dt = std::max(d.at - last_t_, cycle_).toSeconds();
         const double accel = std::fabs(v - last_v_) / dt, yaw_accel = std::fabs(omega - last_omega_) / dt;
         peak_accel_ = std::fmax(peak_accel_, accel);
         peak_yaw_accel_ = std::fmax(peak_yaw_accel_, yaw_accel);
@@ -57,7 +63,7 @@ class CommandCheck final : public Check {
       have_last_ = true;
       last_v_ = v;
       last_omega_ = omega;
-      last_t_ = o.t;
+      last_t_ = d.at;
     }
   }
 
@@ -80,6 +86,7 @@ class CommandCheck final : public Check {
   CheckResult r_;
   std::uint64_t count_ = 0;
   bool have_last_ = false;
+  SimTime cycle_;  // WHEEL_CMD's GenMsgCycleTime (0: none)
   double last_v_ = 0.0, last_omega_ = 0.0, peak_rpm_ = 0.0, peak_accel_ = 0.0, peak_yaw_accel_ = 0.0;
   SimTime last_t_;
 };
@@ -94,7 +101,7 @@ void CommandCheckDef::validate(const std::string& at) const {
 }
 
 std::unique_ptr<Check> makeCheck(const CommandCheckDef& def, const CheckContext& context) {
-  return std::make_unique<CommandCheck>(def, context.plant);
+  return std::make_unique<CommandCheck>(def, context.plant, context.catalogue);
 }
 
 }  // namespace hil::bench

@@ -1,7 +1,8 @@
 // Cycle times: every periodic firmware message (a GenMsgCycleTime in the catalogue) arrives at
 // its cycle time within the tolerance; the heartbeat counts up by one per FW_STATE and never
 // falls silent longer than the heartbeat budget; the firmware never asks to be woken after its
-// next periodic message is due.
+// next periodic message is due. Times are the frames' arrivals (real time: their receive times);
+// in real time a deviation measured while the bench itself was late is inconclusive, not failed.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -9,6 +10,7 @@
 
 #include "bench/checks/cycle_check.hpp"
 
+#include "bench/realtime_pacer.hpp"
 #include "common/error.hpp"
 #include "firmware_iface/catalogue.hpp"
 
@@ -37,19 +39,19 @@ class CycleCheck final : public Check {
       for (Stream& s : streams_) {
         if (s.group != d.group) continue;
         if (s.count > 0) {
-          const SimTime gap = o.t - s.last;
+          const SimTime gap = d.at - s.last;
           s.intervals_us.push_back(gap.count());
           if (std::llabs((gap - s.cycle).count()) > def_.tolerance.count()) {
             char b[128];
             std::snprintf(b, sizeof b, "%s interval %.3f ms, cycle %.0f ms", s.name.c_str(), gap.toSeconds() * 1e3,
                           s.cycle.toSeconds() * 1e3);
-            fail(r_, o.t, b, d.frame);
+            blame(o, s.last, d, b);
           }
         }
         ++s.count;
-        s.last = o.t;
+        s.last = d.at;
       }
-      if (const auto state = d.as<fwif::views::FwState>()) heartbeat(o.t, *state, d.frame);
+      if (const auto state = d.as<fwif::views::FwState>()) heartbeat(o, *state, d);
     }
     judgeWakeup(o);
   }
@@ -103,13 +105,19 @@ class CycleCheck final : public Check {
     fail(r_, o.t, b);
   }
 
-  void heartbeat(SimTime t, const fwif::views::FwState& state, const fwif::CanFrame* frame) {
+  // A timing failure in (since, d.at]: the firmware's, unless the bench itself was late then.
+  void blame(const Observation& o, SimTime since, const DecodedFrame& d, const std::string& what) {
+    if (const auto late = o.bench ? o.bench->during(since, d.at) : std::nullopt) inconclusive(r_, d.at, what, *late);
+    else fail(r_, d.at, what, d.frame);
+  }
+
+  void heartbeat(const Observation& o, const fwif::views::FwState& state, const DecodedFrame& d) {
+    const SimTime t = d.at;
     const int beat = static_cast<int>(std::lround(state.heartbeat));
     if (have_beat_) {
-      if (beat != (last_beat_ + 1) % 256) fail(r_, t, "heartbeat " + std::to_string(last_beat_) + " -> " + std::to_string(beat), frame);
+      if (beat != (last_beat_ + 1) % 256) fail(r_, t, "heartbeat " + std::to_string(last_beat_) + " -> " + std::to_string(beat), d.frame);
       max_beat_gap_ = std::max(max_beat_gap_, t - last_beat_t_);
-      if (t - last_beat_t_ > def_.heartbeat_gap)
-        fail(r_, t, "heartbeat silent for " + formatSeconds(t - last_beat_t_), frame);
+      if (t - last_beat_t_ > def_.heartbeat_gap) blame(o, last_beat_t_, d, "heartbeat silent for " + formatSeconds(t - last_beat_t_));
     }
     have_beat_ = true;
     last_beat_ = beat;

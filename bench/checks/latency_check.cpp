@@ -1,6 +1,6 @@
 // Sensor-to-command latency: from each publish time of frames to the firmware (not the stop that
 // delivered them: in latched delivery those come later) to its next wheel command; p50, p99 and
-// max against the budget.
+// max against the budget. The command's time is its arrival (real time: its receive time).
 #include <algorithm>
 #include <cstdio>
 #include <deque>
@@ -8,6 +8,7 @@
 
 #include "bench/checks/latency_check.hpp"
 
+#include "bench/realtime_pacer.hpp"
 #include "common/error.hpp"
 
 namespace hil::bench {
@@ -21,17 +22,15 @@ class LatencyCheck final : public Check {
   }
 
   void observe(const Observation& o) override {
-    bool commanded = false;
-    for (const DecodedFrame& d : o.from_firmware) commanded = commanded || d.group == fwif::Group::WheelCmd;
+    const DecodedFrame* command = nullptr;
+    for (const DecodedFrame& d : o.from_firmware)
+      if (d.group == fwif::Group::WheelCmd) {
+        command = &d;
+        break;
+      }
     for (const fwif::TimedFrame& f : o.to_firmware)
       if (waiting_.empty() || waiting_.back() != f.at) waiting_.push_back(f.at);
-    if (!commanded) return;
-    for (const SimTime since : waiting_) {
-      const SimTime l = o.t - since;
-      latencies_.push_back(l.count());
-      if (l > def_.max) fail(r_, o.t, "no wheel command for " + formatSeconds(l) + " after sensor frames");
-    }
-    waiting_.clear();
+    if (command != nullptr) answer(o, command->at);
   }
 
   CheckResult finish(SimTime end, bool) override {
@@ -50,6 +49,23 @@ class LatencyCheck final : public Check {
   }
 
  private:
+  // A wheel command that arrived at `at` answers the sensor frames published up to then (in
+  // real time, those sent at this stop go after it); a latency over budget while the bench
+  // itself was late is inconclusive.
+  void answer(const Observation& o, SimTime at) {
+    const auto answered = std::upper_bound(waiting_.begin(), waiting_.end(), at);
+    for (auto it = waiting_.begin(); it != answered; ++it) {
+      const SimTime since = *it;
+      const SimTime l = at - since;
+      latencies_.push_back(l.count());
+      if (l <= def_.max) continue;
+      const std::string what = "no wheel command for " + formatSeconds(l) + " after sensor frames";
+      if (const auto late = o.bench ? o.bench->during(since, at) : std::nullopt) inconclusive(r_, at, what, *late);
+      else fail(r_, at, what);
+    }
+    waiting_.erase(waiting_.begin(), answered);
+  }
+
   LatencyCheckDef def_;
   CheckResult r_;
   std::vector<SimTime> waiting_;

@@ -15,7 +15,8 @@ void FrameLogTap::observe(const Observation& o) {
   const std::int64_t wall = wallNs();
   // Inputs at their publish times: a latched run logs them as an exact one does.
   for (const fwif::TimedFrame& f : o.to_firmware) log_.write(f.at, wall, fwif::Direction::ToFirmware, f.frame);
-  for (const fwif::CanFrame& f : o.received) log_.write(o.t, wall, fwif::Direction::FromFirmware, f);
+  for (std::size_t i = 0; i < o.received.size(); ++i)  // real time: each at its arrival
+    log_.write(i < o.arrived.size() ? o.arrived[i] : o.t, wall, fwif::Direction::FromFirmware, o.received[i]);
 }
 
 }  // namespace hil::bench

@@ -2,7 +2,6 @@
 
 #include <fcntl.h>
 #include <poll.h>
-#include <pty.h>
 #include <termios.h>
 #include <unistd.h>
 
@@ -43,18 +42,8 @@ NmeaFix fixFrom(const fwif::views::GnssFix& fix, const std::optional<fwif::views
 
 NmeaPort NmeaPort::open(const std::string& port, long baud) {
   if (port != "pty") return NmeaPort(fwif::openSerialPort(port, baud, "nmea"), -1, port);
-  int master = -1, slave = -1;
-  char name[256] = {};
-  if (::openpty(&master, &slave, name, nullptr, nullptr) != 0)
-    throw std::runtime_error(std::string("nmea: cannot open a pseudo-terminal: ") + std::strerror(errno));
-  termios tio{};
-  ::tcgetattr(slave, &tio);
-  ::cfmakeraw(&tio);
-  ::tcsetattr(slave, TCSANOW, &tio);
-  ::fcntl(master, F_SETFL, ::fcntl(master, F_GETFL) | O_NONBLOCK);
-  ::fcntl(master, F_SETFD, FD_CLOEXEC);
-  ::fcntl(slave, F_SETFD, FD_CLOEXEC);
-  return NmeaPort(master, slave, name);
+  fwif::PtyPair pty = fwif::openPtyPair("nmea");
+  return NmeaPort(pty.master, pty.slave, pty.name);
 }
 
 NmeaPort::NmeaPort(NmeaPort&& other) noexcept

@@ -99,8 +99,10 @@ void Firmware::onCameraFrame(const msg::CameraFrame& m, std::uint64_t now_us) {
   }
   camera_frame_ = m;
   detections_seen_ = 0;
-  // Exposure times are the bench's clock modulo 2^40; in lockstep that is this clock.
-  camera_pose_ = poseAt(m.exposure_time_us);
+  // Exposure times are the bench's clock modulo 2^40: in lockstep that is this clock; free-running,
+  // this clock is the bench's minus the offset its TIME_MARKs gave.
+  const auto exposure = static_cast<std::int64_t>(m.exposure_time_us) - bench_offset_us_;
+  camera_pose_ = poseAt(exposure > 0 ? static_cast<std::uint64_t>(exposure) : 0u);
   map_.beginFrame();
   in_camera_frame_ = true;
   if (m.count == 0) endCameraFrame(now_us);

@@ -41,6 +41,10 @@ class Firmware {
   // Runs the control cycles due by now_us; returns µs until the next one is due.
   std::uint32_t service(std::uint64_t now_us);
   bool resetRequested() const { return reset_requested_; }
+  // The bench's clock minus this one's, in µs (a free-running target learns it from the bench's
+  // TIME_MARKs; 0 in lockstep, where SYNC's time is this clock): the bench's timestamps in its
+  // frames (CAMERA_FRAME's exposure) are converted with it.
+  void setBenchClockOffset(std::int64_t offset_us) { bench_offset_us_ = offset_us; }
 
   const PoseEstimator& estimator() const { return estimator_; }
   const BallMap& map() const { return map_; }
@@ -100,6 +104,7 @@ class Firmware {
   msg::LoopTiming timing_;
   KernelCost estimator_cost_;  // estimator_.cycle(): the position axes' Kalman filters and the heading's
   FirmwareCounters counters_;
+  std::int64_t bench_offset_us_ = 0;  // bench clock − this clock
 };
 
 }  // namespace fw

@@ -4,6 +4,7 @@
 
 #include "firmware/core/angles.hpp"
 #include "firmware/core/elapsed.hpp"
+#include "firmware/core/robot_messages.hpp"
 
 namespace fw {
 
@@ -15,13 +16,23 @@ PoseEstimator::PoseEstimator(const NavigationConfig& nav, const DriveConfig& dri
       y_(nav.axis),
       heading_({.mag_sigma = nav.mag_sigma, .gyro_sigma = nav.gyro_sigma, .bias_walk = nav.gyro_bias_walk}) {}
 
+// The counts are sampled every ENCODERS cycle, so two samples are a whole number of cycles apart
+// (one, or more after lost frames) whatever jitter the link adds to their arrival: frames read
+// in a burst (a late bus, a descheduled task) must not read as a burst of speed.
+std::uint64_t PoseEstimator::samplingInterval(std::uint64_t arrived_us) {
+  constexpr std::uint64_t kPeriodUs = msg::Encoders::kCycleTimeMs * 1000u;
+  if (kPeriodUs == 0) return arrived_us;  // a DBC that gives no cycle: the arrival is all there is
+  const std::uint64_t cycles = (arrived_us + kPeriodUs / 2) / kPeriodUs;
+  return (cycles > 0 ? cycles : 1) * kPeriodUs;
+}
+
 void PoseEstimator::onEncoders(std::int32_t left, std::int32_t right, std::uint64_t now_us) {
   if (have_encoders_ && now_us > last_encoder_us_) {
     // Wrapping differences: the counters are free-running 32-bit hardware counters.
     const auto dl = static_cast<std::int32_t>(static_cast<std::uint32_t>(left) - static_cast<std::uint32_t>(last_left_));
     const auto dr = static_cast<std::int32_t>(static_cast<std::uint32_t>(right) - static_cast<std::uint32_t>(last_right_));
     const float metres_per_count = 2.0f * kPi * drive_.wheel_radius / static_cast<float>(drive_.counts_per_rev);
-    const float dt = static_cast<float>(now_us - last_encoder_us_) * 1e-6f;
+    const float dt = static_cast<float>(samplingInterval(now_us - last_encoder_us_)) * 1e-6f;
     speed_ = 0.5f * static_cast<float>(dl + dr) * metres_per_count / dt;
     encoder_yaw_rate_ = static_cast<float>(dr - dl) * metres_per_count / dt / drive_.track_width;
     new_speed_ = true;

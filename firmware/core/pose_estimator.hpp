@@ -28,6 +28,8 @@ class PoseEstimator {
   }
   void onAccel(float forward, float left) { accel_fwd_ = forward; accel_left_ = left; }  // m/s²
   void onEncoders(std::int32_t left, std::int32_t right, std::uint64_t now_us);
+  // The time between two encoder samples that arrived `arrived_us` apart: whole ENCODERS cycles.
+  static std::uint64_t samplingInterval(std::uint64_t arrived_us);
   void onFix(std::int32_t lat_e7, std::int32_t lon_e7);
   void onMagnetic(float heading);  // rad, clockwise from magnetic north
 

@@ -43,9 +43,34 @@ bool LockstepLoop::answer(Firmware& firmware, std::uint64_t t40) {
   return hal_.transmit(makeStepDone(t40, next));
 }
 
+namespace {
+
+// The 64-bit time with these 40 low bits nearest `guess`: a mark may be behind this clock's guess
+// of the bench's time (unwrap40 only goes forward).
+std::uint64_t nearest40(std::uint64_t t40, std::int64_t guess) {
+  constexpr std::int64_t kWrap = std::int64_t{1} << 40;
+  const std::int64_t g = guess > 0 ? guess : 0;
+  std::int64_t t = (g & ~(kWrap - 1)) | static_cast<std::int64_t>(t40 & static_cast<std::uint64_t>(kWrap - 1));
+  if (t - g > kWrap / 2 && t >= kWrap) t -= kWrap;
+  else if (g - t > kWrap / 2) t += kWrap;
+  return static_cast<std::uint64_t>(t);
+}
+
+}  // namespace
+
 std::uint32_t FreeRunLoop::poll(Firmware& firmware) {
   Frame f;
-  while (hal_.receive(f)) firmware.handle(f, hal_.micros());
+  while (hal_.receive(f)) {
+    const std::uint64_t now = hal_.micros();
+    std::uint64_t t40 = 0;
+    if (parseTimeMark(f, t40)) {  // the bench's time now: its clock's offset from this one
+      const std::uint64_t bench = nearest40(t40, static_cast<std::int64_t>(now) + offset_us_);
+      offset_us_ = static_cast<std::int64_t>(bench) - static_cast<std::int64_t>(now);
+      firmware.setBenchClockOffset(offset_us_);
+      continue;
+    }
+    firmware.handle(f, now);
+  }
   return firmware.service(hal_.micros());
 }
 

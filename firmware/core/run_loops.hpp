@@ -7,7 +7,10 @@
 // Then the cycles due by t run and STEP_DONE(t, next cycle) goes out. The firmware core sees
 // the same calls in both: handle(frame, its time) in time order, then service(t) at wake-ups —
 // which is why latched delivery is exact for it. 40-bit times are unwrapped to 64 bits.
-// Free-running: the target's own clock; frames are handled as they come, cycles run when due.
+// Free-running: the target's own clock; frames are handled as they come, cycles run when due. A
+// TIME_MARK from a real-time bench is its clock's time: the loop keeps the offset (the latest
+// mark's, link latency included) so the core can read the bench's timestamps; its own clock
+// never jumps.
 
 #include <cstdint>
 
@@ -49,9 +52,13 @@ class FreeRunLoop {
   explicit FreeRunLoop(Hal& hal) : hal_(hal) {}
   // Handles what has arrived and runs what is due; returns µs until the next cycle.
   std::uint32_t poll(Firmware& firmware);
+  std::int64_t benchOffset() const { return offset_us_; }  // µs, bench − this clock (0: no mark yet)
+  // A reset core starts without it: the loop hands it the offset it knows.
+  void restarted(Firmware& firmware) const { firmware.setBenchClockOffset(offset_us_); }
 
  private:
   Hal& hal_;
+  std::int64_t offset_us_ = 0;
 };
 
 }  // namespace fw

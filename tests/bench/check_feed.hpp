@@ -28,6 +28,7 @@ struct Feed {
   std::vector<fwif::TimedFrame> sensor_frames;  // what the firmware was sent at the stop
   FirmwareState state;
   SimTime wakeup = SimTime::max();  // what the firmware asked for at the stop
+  const BenchLateness* bench = nullptr;  // a real-time run's record of the bench's own lateness
 
   CheckContext context() const { return {cat, plant, sensors}; }
   Feed() {
@@ -42,8 +43,11 @@ struct Feed {
   }
   void at(Check& c, SimTime t, std::size_t sent = 0) {
     sensor_frames.assign(sent, fwif::TimedFrame{t, {}});
-    for (const DecodedFrame& d : decoded) keepReport(d, t, state);  // as the closed loop does
-    c.observe({t, truth, events, decoded, sensor_frames, {}, {}, state, wakeup});
+    for (DecodedFrame& d : decoded) {  // as the closed loop does in lockstep: arrived at the stop
+      d.at = t;
+      keepReport(d, t, state);
+    }
+    c.observe({t, truth, events, decoded, sensor_frames, {}, {}, state, wakeup, false, bench});
     decoded.clear();
     events.clear();
   }

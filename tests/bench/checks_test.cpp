@@ -18,12 +18,12 @@ TEST(Checks, CyclesPassOnTimeAndFailAMotorCommandEvery8ms) {
   Feed ok;
   auto good = makeCheck(CycleCheckDef{}, ok.context());
   ok.healthy(*good, SimTime::s(2));
-  EXPECT_TRUE(good->finish(SimTime::s(2), false).passed);
+  EXPECT_TRUE(good->finish(SimTime::s(2), false).passed());
   Feed late;
   auto bad = makeCheck(CycleCheckDef{}, late.context());
   late.healthy(*bad, SimTime::s(2), SimTime::ms(8));
   const CheckResult r = bad->finish(SimTime::s(2), false);
-  EXPECT_FALSE(r.passed);
+  EXPECT_FALSE(r.passed());
   ASSERT_FALSE(r.evidence.empty());
   EXPECT_NE(r.evidence[0].what.find("WHEEL_CMD interval 8.000 ms"), std::string::npos) << r.evidence[0].what;
   EXPECT_EQ(r.evidence[0].t, SimTime::ms(8));
@@ -49,13 +49,13 @@ TEST(Checks, CommandsFailAnOutOfRangeWheelTargetAndAJumpInTurnRate) {
   f.add(Group::WheelCmd, {50.0, 500.0, 0});
   f.at(*c, SimTime::ms(5));
   const CheckResult r = c->finish(SimTime::ms(5), false);
-  EXPECT_FALSE(r.passed);
+  EXPECT_FALSE(r.passed());
   EXPECT_TRUE(mentions(r, "wheel target 50.0 / 500.0 rpm beyond 200.0"));
   EXPECT_TRUE(mentions(r, "angular acceleration"));
   Feed g;
   auto smooth = makeCheck(CommandCheckDef{}, g.context());
   g.healthy(*smooth, SimTime::s(1));
-  EXPECT_TRUE(smooth->finish(SimTime::s(1), false).passed);
+  EXPECT_TRUE(smooth->finish(SimTime::s(1), false).passed());
 }
 
 TEST(Checks, ServeFailsWhenStartedAwayFromTheClearingPoint) {
@@ -69,7 +69,7 @@ TEST(Checks, ServeFailsWhenStartedAwayFromTheClearingPoint) {
   f.add(Group::MechCmd, {1, 1, 0, 0, 0});
   f.at(*c, SimTime::s(14));
   const CheckResult r = c->finish(SimTime::s(15), false);
-  EXPECT_FALSE(r.passed);
+  EXPECT_FALSE(r.passed());
   EXPECT_TRUE(mentions(r, "serve started 4.24 m from the clearing point"));
   EXPECT_EQ(r.evidence[0].t, SimTime::s(10));
 }
@@ -83,7 +83,7 @@ TEST(Checks, ServeFailsWhenItNeverStopsAndWhenTheFeedRunsOnAnEmptyStorage) {
   f.truth.storage.in_track = 0;
   for (int k = 1; k <= 60; ++k) f.at(*c, SimTime::s(10) + SimTime::ms(500 * k));
   const CheckResult r = c->finish(SimTime::s(40), false);
-  EXPECT_FALSE(r.passed);
+  EXPECT_FALSE(r.passed());
   EXPECT_TRUE(mentions(r, "never ended"));
   EXPECT_TRUE(mentions(r, "feed rod running on an empty storage"));
 }
@@ -100,7 +100,7 @@ TEST(Checks, ServePassesAGoodCycleAndFailsWhenCollectingDoesNotResume) {
   f.truth.floor.push_back({});  // a ball left on the floor, and the brush stays off
   f.at(*c, SimTime::s(40));
   const CheckResult r = c->finish(SimTime::s(40), false);
-  EXPECT_FALSE(r.passed);
+  EXPECT_FALSE(r.passed());
   EXPECT_TRUE(mentions(r, "no collecting within"));
   EXPECT_EQ(r.evidence.size(), 1u);  // the serve itself was fine
 }
@@ -113,7 +113,7 @@ TEST(Checks, LatencyFailsWhenSensorFramesGoUnanswered) {
   f.add(Group::WheelCmd, {0, 0, 0});
   f.at(*c, SimTime::ms(20));
   const CheckResult r = c->finish(SimTime::ms(20), false);
-  EXPECT_FALSE(r.passed);
+  EXPECT_FALSE(r.passed());
   EXPECT_TRUE(mentions(r, "no wheel command for 0.020 s"));
 }
 
@@ -124,7 +124,7 @@ TEST(Checks, EstimatorFailsAPoseFarFromTheTruth) {
   f.add(Group::PoseEst, {1.0, 0.0, 0.0, 0.0});
   f.at(*c, SimTime::s(2));
   const CheckResult r = c->finish(SimTime::s(2), false);
-  EXPECT_FALSE(r.passed);
+  EXPECT_FALSE(r.passed());
   EXPECT_TRUE(mentions(r, "pose error 1.000 m"));
   EXPECT_NEAR(r.metrics.at("mean_m"), 1.0, 1e-3);
 }
@@ -171,7 +171,7 @@ TEST(Checks, ProtocolFailsUndecodableFirmwareFrames) {
   const fwif::CanFrame* bad[] = {&junk};
   c->observe({SimTime::s(1), f.truth, {}, {}, {}, bad, {}, f.state});
   const CheckResult r = c->finish(SimTime::s(1), false);
-  EXPECT_FALSE(r.passed);
+  EXPECT_FALSE(r.passed());
   EXPECT_EQ(r.evidence.at(0).frame, "7A0#0000000000000000");
 }
 
@@ -211,7 +211,7 @@ CheckResult loopTimeWithKernels(const fwif::GroupValues& loop, std::initializer_
 TEST(Checks, LoopTimeReportsTheKernelsMaximaOverAllReportsWithoutJudgingThem) {
   // After a reset the firmware's maxima start again; a kernel far over any loop still passes.
   const CheckResult r = loopTimeWithKernels({100, 400, 0, 10}, {{900, 960, 2100, 2150}, {900, 950, 0, 60000}});
-  EXPECT_TRUE(r.passed) << r.summary;
+  EXPECT_TRUE(r.passed()) << r.summary;
   EXPECT_NE(r.summary.find("estimator 960, NN-PID 60000 cycles"), std::string::npos) << r.summary;
   EXPECT_NE(r.summary.find("not budgeted"), std::string::npos) << r.summary;
   EXPECT_EQ(r.metrics.at("estimator_max_cycles"), 960.0);
@@ -251,7 +251,7 @@ TEST(Checks, MissionMeasuresTheRouteInCollectionOrderAndTheTimeLimit) {
   EXPECT_NEAR(r.metrics.at("route_m"), 5.0 + 4.0 + 3.0, 1e-9);       // 0 → (3,4) → (3,0) → 0
   EXPECT_NEAR(r.metrics.at("t_limit_s"), 2.0 * 12.0 / 0.5, 1e-9);    // eq. 21
   EXPECT_NEAR(r.metrics.at("t_s"), 31.0, 1e-9);                      // 40 s less the serve from 31 to 40 s
-  EXPECT_TRUE(r.passed) << r.summary;
+  EXPECT_TRUE(r.passed()) << r.summary;
 }
 
 TEST(CheckList, MakesEveryEnabledCheckInListOrderWithTheNameItsBudgetsAreReadUnder) {

@@ -116,7 +116,7 @@ bool mentions(const CheckResult& r, const std::string& text) {
 
 TEST(EstimatorCheck, PassesAnEstimateThatFollowsTheTruthAndReportsTheReferencesError) {
   const CheckResult r = drive([](const Pose2& truth, const Eigen::Vector2d&) { return truth; });
-  EXPECT_TRUE(r.passed) << r.summary;
+  EXPECT_TRUE(r.passed()) << r.summary;
   EXPECT_EQ(r.summary.find("not judged"), std::string::npos) << r.summary;  // the reference was there to compare
   EXPECT_GT(r.metrics.at("ref_mean_m"), 0.0);
   EXPECT_GT(r.metrics.at("windows"), 50.0);
@@ -126,14 +126,14 @@ TEST(EstimatorCheck, FailsAPoseStreamWithAHeadingOffset) {
   const CheckResult r = drive([](const Pose2& truth, const Eigen::Vector2d&) {
     return Pose2{truth.position, wrapAngle(truth.heading + 0.3)};
   });
-  EXPECT_FALSE(r.passed);
+  EXPECT_FALSE(r.passed());
   EXPECT_TRUE(mentions(r, "mean heading error 0.3000 rad")) << r.summary;
   EXPECT_TRUE(mentions(r, "heading error 0.3000 rad")) << r.summary;
 }
 
 TEST(EstimatorCheck, FailsAStreamThatFollowsTheGnssNoise) {
   const CheckResult r = drive([](const Pose2& truth, const Eigen::Vector2d& gnss) { return Pose2{gnss, truth.heading}; });
-  EXPECT_FALSE(r.passed);
+  EXPECT_FALSE(r.passed());
   EXPECT_TRUE(mentions(r, "motion RMS error")) << r.summary;
 }
 

@@ -52,7 +52,7 @@ TEST(MapCheck, PassesTheReferenceFirmwaresMapOnTheSmokeRun) {
   const RunResult r = runScenario(s, {});
   for (const CheckResult& c : r.checks) {
     if (c.name != MapCheckDef::kName) continue;
-    EXPECT_TRUE(c.passed) << c.summary;
+    EXPECT_TRUE(c.passed()) << c.summary;
     EXPECT_GT(c.metrics.at("judged"), 100.0) << c.summary;
     EXPECT_EQ(c.metrics.at("ghosts"), 0.0) << c.summary;
     return;
@@ -68,7 +68,7 @@ TEST(MapCheck, FailsAConfirmedEntryWithNoTrueBallNearAndNamesTheTimeEntryAndPosi
   report(f, *c, SimTime::s(3), estimate, estimate.toWorld({2.0, 0.0}));  // the ball
   report(f, *c, SimTime::s(4), estimate, estimate.toWorld({1.5, 1.0}));  // nothing there
   const CheckResult r = c->finish(SimTime::s(5), false);
-  EXPECT_FALSE(r.passed);
+  EXPECT_FALSE(r.passed());
   ASSERT_EQ(r.evidence.size(), 1u);
   EXPECT_EQ(r.evidence[0].t, SimTime::s(4));
   EXPECT_TRUE(mentions(r, "ghost: entry 0 at (1.354, 1.768) m, 1.50 m ahead and 1.00 m left")) << r.evidence[0].what;
@@ -88,7 +88,7 @@ TEST(MapCheck, FailsEntriesMappedConsistentlyToTheSideOfTheirBall) {
   for (int k = 0; k < 50; ++k)  // 5 cm to the left: within the mean budget, not within the bias budget
     report(f, *c, SimTime::ms(20 * k), estimate, estimate.toWorld({2.0, 0.05}));
   const CheckResult r = c->finish(SimTime::s(1), false);
-  EXPECT_FALSE(r.passed);
+  EXPECT_FALSE(r.passed());
   EXPECT_TRUE(mentions(r, "map bias 0.050 m (0.000 m forward, 0.050 m left")) << r.summary;
   EXPECT_FALSE(mentions(r, "mean map error"));
   EXPECT_NEAR(r.metrics.at("mean_m"), 0.05, 1e-3);
@@ -114,7 +114,7 @@ CheckResult shrunkMap(int reports) {
 // zero, so only the scale budget sees it.
 TEST(MapCheck, FailsAMapShrunkAcrossTheViewThatMeanAndBiasBothPass) {
   const CheckResult r = shrunkMap(150);
-  EXPECT_FALSE(r.passed);
+  EXPECT_FALSE(r.passed());
   EXPECT_TRUE(mentions(r, "map lateral scale error -0.050 m/m: the map is shrunk by 5.0 % across the view (150 entries)")) << r.summary;
   EXPECT_FALSE(mentions(r, "map bias"));
   EXPECT_FALSE(mentions(r, "mean map error"));
@@ -128,7 +128,7 @@ TEST(MapCheck, FailsAMapShrunkAcrossTheViewThatMeanAndBiasBothPass) {
 // The same shrunk map from 60 reports: too few entries for a slope to mean anything.
 TEST(MapCheck, LeavesTheScaleUnjudgedOverTooFewEntriesAndSaysSo) {
   const CheckResult r = shrunkMap(60);
-  EXPECT_TRUE(r.passed) << r.summary;
+  EXPECT_TRUE(r.passed()) << r.summary;
   EXPECT_NE(r.summary.find("lateral not judged (60 entries, fewer than 100)"), std::string::npos) << r.summary;
   EXPECT_EQ(r.metrics.count("lateral_scale"), 0u);
 }
@@ -141,7 +141,7 @@ TEST(MapCheck, JudgesEntriesRelativeToTheFirmwaresOwnPoseEstimate) {
   const Pose2 estimate{f.truth.chassis.pose.position + Eigen::Vector2d{0.3, -0.4}, f.truth.chassis.pose.heading + 0.1};
   for (int k = 0; k < 50; ++k) report(f, *c, SimTime::ms(20 * k), estimate, estimate.toWorld({2.0, 0.0}));
   const CheckResult r = c->finish(SimTime::s(1), false);
-  EXPECT_TRUE(r.passed) << (r.evidence.empty() ? r.summary : r.evidence[0].what);
+  EXPECT_TRUE(r.passed()) << (r.evidence.empty() ? r.summary : r.evidence[0].what);
   EXPECT_NEAR(r.metrics.at("max_m"), 0.0, 2e-3);
 }
 
@@ -170,13 +170,13 @@ TEST(MapCheck, SaysNotJudgedWhenTheFirmwareSendsNoMapBallOrNoConfirmedEntry) {
     silent.at(*c, t);
   }
   const CheckResult r = c->finish(SimTime::s(2), false);
-  EXPECT_TRUE(r.passed);
+  EXPECT_TRUE(r.passed());
   EXPECT_EQ(r.summary, "not judged: no MAP_BALL from the firmware");
   Feed empty;  // MAP_BALL with Count 0 throughout
   auto e = makeCheck(MapCheckDef{}, empty.context());
   empty.healthy(*e, SimTime::s(2));
   const CheckResult re = e->finish(SimTime::s(2), false);
-  EXPECT_TRUE(re.passed);
+  EXPECT_TRUE(re.passed());
   EXPECT_EQ(re.summary, "100 MAP_BALL, not judged: no confirmed entry seen within 1.000 s");
 }
 

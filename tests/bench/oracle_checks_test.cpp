@@ -87,10 +87,10 @@ CheckResult routeOfOrder(const std::vector<int>& order) {
 
 TEST(Checks, RoutePassesTheShortestOrderAndFailsAZigZagThroughTheSameBalls) {
   const CheckResult good = routeOfOrder({0, 3, 1, 2});
-  EXPECT_TRUE(good.passed) << good.summary;
+  EXPECT_TRUE(good.passed()) << good.summary;
   EXPECT_NEAR(good.metrics.at("order_ratio"), 1.0, 1e-9);
   const CheckResult bad = routeOfOrder({3, 0, 2, 1});  // crosses the field twice
-  EXPECT_FALSE(bad.passed) << bad.summary;
+  EXPECT_FALSE(bad.passed()) << bad.summary;
   EXPECT_TRUE(mentions(bad, "its trips in their best order"));
 }
 
@@ -99,7 +99,7 @@ TEST(Checks, RouteSaysNotJudgedWithoutBalls) {
   auto c = makeCheck(RouteCheckDef{}, f.context());
   f.at(*c, SimTime::zero());
   const CheckResult r = c->finish(SimTime::s(1), false);
-  EXPECT_TRUE(r.passed);
+  EXPECT_TRUE(r.passed());
   EXPECT_NE(r.summary.find("not judged"), std::string::npos);
 }
 
@@ -115,7 +115,7 @@ TEST(Checks, StateFailsBallsRemainingOnAnEmptyFloorAndAStoredCountTheTrackDispro
   f.truth.storage.in_track = 8;
   for (int k = 0; k < 200; ++k) report(f, *c, SimTime::ms(100 * k), 5 /* Return */, k < 100 ? 8 : 3, 8);
   const CheckResult r = c->finish(SimTime::s(20), false);
-  EXPECT_FALSE(r.passed);
+  EXPECT_FALSE(r.passed());
   EXPECT_TRUE(mentions(r, "BallsRemaining 8 but 0 balls on the floor"));
   EXPECT_TRUE(mentions(r, "BallsStored 3 but 8 balls in the robot, 8 of them in the track"));
 }
@@ -129,7 +129,7 @@ TEST(Checks, StatePassesACountThatLagsWithinItsDebounceAndFailsNoStandbyOnAClear
   f.truth.storage.in_track = 0;
   for (int s = 2; s <= 200; ++s) report(f, *c, SimTime::s(s), 2 /* Scan */, 0, 0);
   const CheckResult r = c->finish(SimTime::s(200), false);
-  EXPECT_FALSE(r.passed);
+  EXPECT_FALSE(r.passed());
   EXPECT_EQ(r.evidence.size(), 1u) << r.evidence[0].what;
   EXPECT_TRUE(mentions(r, "no Standby in the 198.0 s after the field was clear"));
 }
@@ -139,7 +139,7 @@ TEST(Checks, StateSaysStandbyIsNotJudgedWhenTheRunEndsTooSoon) {
   auto c = makeCheck(StateCheckDef{}, f.context());
   for (int s = 0; s <= 30; ++s) report(f, *c, SimTime::s(s), 2, 0, 0);
   const CheckResult r = c->finish(SimTime::s(30), false);
-  EXPECT_TRUE(r.passed);
+  EXPECT_TRUE(r.passed());
   EXPECT_NE(r.summary.find("Standby not judged"), std::string::npos) << r.summary;
 }
 
@@ -150,7 +150,7 @@ TEST(Checks, StorageFailsABallTheFullStorageRefused) {
   f.events.push_back({.time = SimTime::s(3), .kind = plant::EventKind::BallRefused, .ball = 4, .where = {1.0, 2.0}});
   f.at(*c, SimTime::s(3));
   const CheckResult r = c->finish(SimTime::s(4), false);
-  EXPECT_FALSE(r.passed);
+  EXPECT_FALSE(r.passed());
   EXPECT_TRUE(mentions(r, "the brush met ball 4 at (1.00, 2.00) with the storage full (8 of 8 in the track"));
   EXPECT_EQ(r.metrics.at("track_fills"), 1.0);
 }
@@ -164,12 +164,12 @@ TEST(Checks, StorageFailsABallTakenIntoAFullTrackNamingItAndHowLongTheTrackHadBe
   f.at(*c, SimTime::s(9));
   f.truth.storage.in_track = 8;
   f.at(*c, SimTime::s(10));
-  EXPECT_TRUE(c->finish(SimTime::s(10), false).passed);
+  EXPECT_TRUE(c->finish(SimTime::s(10), false).passed());
   f.truth.storage.in_turntable = 1;
   f.events.push_back({.time = SimTime::s(12), .kind = plant::EventKind::BallCaptured, .ball = 6, .where = {1.5, 2.0}});
   f.at(*c, SimTime::s(12));
   const CheckResult r = c->finish(SimTime::s(13), false);
-  EXPECT_FALSE(r.passed);
+  EXPECT_FALSE(r.passed());
   EXPECT_TRUE(mentions(r, "9 balls aboard, 1 more than the track holds (8 in the track, 1 on the turntable, 0 on the ramp); the brush "
                           "took ball 6 at (1.50, 2.00), 2.00 s after the track filled"));
   EXPECT_EQ(r.metrics.at("overfills"), 1.0);
@@ -181,12 +181,12 @@ TEST(Checks, StorageFailsMoreBallsAboardThanTheTrackHoldsOncePerEpisode) {
   f.truth.storage.in_track = 7;
   f.truth.storage.in_turntable = 1;  // 8: what the track holds
   f.at(*c, SimTime::s(1));
-  EXPECT_TRUE(c->finish(SimTime::s(1), false).passed);
+  EXPECT_TRUE(c->finish(SimTime::s(1), false).passed());
   f.truth.storage.in_collector = 2;
   f.at(*c, SimTime::s(2));
   f.at(*c, SimTime::s(3));  // the same episode: no second item
   const CheckResult r = c->finish(SimTime::s(4), false);
-  EXPECT_FALSE(r.passed);
+  EXPECT_FALSE(r.passed());
   ASSERT_EQ(r.evidence.size(), 1u);
   EXPECT_EQ(r.evidence[0].t, SimTime::s(2));
   EXPECT_TRUE(mentions(r, "10 balls aboard, 2 more than the track holds (7 in the track, 1 on the turntable, 2 on the ramp)"));
@@ -202,7 +202,7 @@ TEST(Checks, StorageCountsNoBallInTheServeChannelAgainstTheTrack) {
   f.truth.storage.in_channel = 1;
   f.at(*c, SimTime::s(1));
   const CheckResult r = c->finish(SimTime::s(2), false);
-  EXPECT_TRUE(r.passed) << (r.evidence.empty() ? r.summary : r.evidence[0].what);
+  EXPECT_TRUE(r.passed()) << (r.evidence.empty() ? r.summary : r.evidence[0].what);
   EXPECT_EQ(r.metrics.at("aboard_max"), 8.0);
 }
 

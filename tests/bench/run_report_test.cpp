@@ -19,7 +19,7 @@ RunResult aRun() {
   mission.metrics = {{"t_s", 98.5}, {"cleared", 16}, {"speed_rate", 0.8}};
   CheckResult serve;
   serve.name = "serve";
-  serve.passed = false;
+  serve.status = CheckStatus::Failed;
   serve.metrics = {{"serves", 3}};
   r.checks = {mission, serve};
   return r;

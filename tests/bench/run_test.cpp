@@ -1,6 +1,8 @@
 #include "bench/run.hpp"
 
 
+#include <utility>
+
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -43,7 +45,7 @@ TEST(Run, Paper16BallsPassesAllItsChecksWithTheReferenceFirmware) {
   const auto out = outDir("paper16");
   const RunResult r = runScenario(s, {out, false});
   writeReports(s, r, out);
-  for (const CheckResult& c : r.checks) EXPECT_TRUE(c.passed) << c.name << ": " << c.summary;
+  for (const CheckResult& c : r.checks) EXPECT_TRUE(c.passed()) << c.name << ": " << c.summary;
   EXPECT_EQ(r.verdict, Verdict::Pass) << r.reason;
   EXPECT_EQ(check(r, "mission").metrics.at("cleared"), 16.0);
   for (const char* f : {"report.json", "junit.xml", "frames.log", "trajectory.png"}) EXPECT_TRUE(std::filesystem::exists(out / f)) << f;
@@ -67,7 +69,7 @@ TEST(Run, Paper16BallsLatchedGivesTheFrameLogOfExactByteForByteAtHalfTheStops) {
   EXPECT_EQ(latched.verdict, exact.verdict) << latched.reason;
   ASSERT_EQ(latched.checks.size(), exact.checks.size());
   for (std::size_t i = 0; i < exact.checks.size(); ++i)
-    EXPECT_EQ(latched.checks[i].passed, exact.checks[i].passed) << exact.checks[i].name;
+    EXPECT_EQ(latched.checks[i].passed(), exact.checks[i].passed()) << exact.checks[i].name;
   EXPECT_EQ(latched.reached, exact.reached);
   EXPECT_NE(latched.delivery.find("latched"), std::string::npos) << latched.delivery;
   EXPECT_GT(stopsPerSecond(exact), 400.0);
@@ -101,6 +103,61 @@ TEST(Run, RefusesAnNmeaPortThatCannotOpenNamingTheKeyAndTheDevice) {
   }
 }
 
+// The key a refused real-time set-up names, and its message ("" when it ran).
+std::pair<std::string, std::string> refusal(Scenario s) {
+  try {
+    runScenario(s, {outDir("realtime-refused"), false});
+  } catch (const ConfigError& e) {
+    return {e.key(), e.what()};
+  }
+  return {};
+}
+
+TEST(Run, RealTimeNeedsAFirmwareOnItsOwnClockAndABoardNeedsRealTimeAndADeviceThatIsThere) {
+  Scenario s = shipped("smoke.yaml");
+  s.loop.timing = Timing::Realtime;  // with the in-process reference
+  EXPECT_EQ(refusal(s).first, "timing");
+  EXPECT_NE(refusal(s).second.find("the in-process reference and the QEMU image run in lockstep only"), std::string::npos);
+  s.firmware = parseFirmwareSpec("board");
+  s.firmware.link = "slcan:///dev/hilbench-no-such-board";
+  const auto [key, why] = refusal(s);
+  EXPECT_EQ(key, "link");
+  EXPECT_NE(why.find("slcan:///dev/hilbench-no-such-board: open: No such file or directory"), std::string::npos) << why;
+  s.loop.timing = Timing::Lockstep;
+  EXPECT_NE(refusal(s).second.find("a board keeps its own time"), std::string::npos);
+}
+
+TEST(Run, InRealTimeAFirmwareThatSendsNothingOnItsOwnHangsAfterTheSilenceTimeout) {
+  // The scripted firmware only answers SYNCs, which real time never sends.
+  Scenario s = shipped("smoke.yaml");
+  s.loop.timing = Timing::Realtime;
+  s.loop.realtime.silence_timeout = SimTime::ms(300);
+  s.firmware = parseFirmwareSpec(std::string("exec:") + HIL_SCRIPTED_FIRMWARE + " {link}");
+  const RunResult r = runScenario(s, {outDir("realtime-silent"), false});
+  EXPECT_EQ(r.verdict, Verdict::Hang) << r.reason;
+  EXPECT_NE(r.reason.find("the firmware fell silent: no frame for 0.300 s"), std::string::npos) << r.reason;
+  EXPECT_NEAR(r.reached.toSeconds(), 0.3, 0.05);
+  ASSERT_TRUE(r.bench_timing);
+  EXPECT_GE(r.bench_timing->steps, 290u);
+}
+
+TEST(Run, InRealTimeTheBenchResetsTheFirmwareBeforeItsStartAndSendsItsTime) {
+  Scenario s = shipped("smoke.yaml");
+  s.duration = SimTime::s(2);
+  s.loop.timing = Timing::Realtime;
+  s.firmware = parseFirmwareSpec(std::string("exec:") + HIL_FW_HOST + " {link} --free-running --verbose");
+  const auto out = outDir("realtime-reset");
+  const RunResult r = runScenario(s, {out, false});
+  EXPECT_EQ(r.reached, SimTime::ms(1999));
+  ASSERT_TRUE(r.bench_timing);
+  EXPECT_TRUE(r.bench_timing->reset_before_start);
+  EXPECT_NE(slurp(out / "firmware.stderr.log").find(", 1 resets"), std::string::npos) << slurp(out / "firmware.stderr.log");
+  // TIME_MARK with the bench's time, first at 0 and then each second (the firmware maps exposures with it).
+  const std::string log = slurp(out / "frames.log");
+  EXPECT_EQ(log.rfind("(0.000000) b2f 013#0000000000\n", 0), 0u) << log.substr(0, 200);
+  EXPECT_NE(log.find("(1.000000) b2f 013#40420F0000\n"), std::string::npos);
+}
+
 TEST(Run, TheHostFirmwareProcessGivesTheSameFramesAsTheInProcessOne) {
   Scenario s = shipped("smoke.yaml");
   s.duration = SimTime::s(30);
@@ -127,14 +184,14 @@ TEST(Run, AFirmwareDeclaringLatchedButReactingToEachInputShowsItsLatencyFromTheP
   // wake-up, and the latency check must see that from each frame's publish time, not the stop's.
   Scenario s = scripted("--latched --react --wake-us 20000");
   const RunResult latched = runScenario(s, {});
-  EXPECT_FALSE(check(latched, "latency").passed) << check(latched, "latency").summary;
+  EXPECT_FALSE(check(latched, "latency").passed()) << check(latched, "latency").summary;
   EXPECT_GE(check(latched, "latency").metrics.at("max_ms"), 19.0);
   EXPECT_NE(check(latched, "protocol").summary.find("inputs latched"), std::string::npos) << check(latched, "protocol").summary;
   EXPECT_NE(latched.delivery.find("latched (the firmware declared latched)"), std::string::npos) << latched.delivery;
   EXPECT_LT(stopsPerSecond(latched), 60.0);  // its 20 ms wake-ups, not the sensors' publish times
   s.loop.lockstep.delivery = fwif::Delivery::Exact;  // what it really needs
   const RunResult exact = runScenario(s, {});
-  EXPECT_TRUE(check(exact, "latency").passed) << check(exact, "latency").summary;
+  EXPECT_TRUE(check(exact, "latency").passed()) << check(exact, "latency").summary;
   EXPECT_EQ(check(exact, "latency").metrics.at("max_ms"), 0.0);
   EXPECT_NE(check(exact, "protocol").summary.find("exact (each at its publish time) at all"), std::string::npos);
   EXPECT_NE(exact.delivery.find("exact (forced; the firmware declared latched)"), std::string::npos) << exact.delivery;
@@ -142,7 +199,7 @@ TEST(Run, AFirmwareDeclaringLatchedButReactingToEachInputShowsItsLatencyFromTheP
 
 TEST(Run, ALatchedFirmwareThatNeverAsksToWakeStillGetsItsInputsWhenDue) {
   const RunResult r = runScenario(scripted("--latched --react --wake-us 0"), {});
-  EXPECT_TRUE(check(r, "latency").passed) << check(r, "latency").summary;
+  EXPECT_TRUE(check(r, "latency").passed()) << check(r, "latency").summary;
   EXPECT_EQ(check(r, "latency").metrics.at("max_ms"), 0.0);  // a stop at every publish time
   EXPECT_GT(stopsPerSecond(r), 300.0);
   EXPECT_GT(check(r, "protocol").metrics.at("latched_stops"), 1000.0);
@@ -174,8 +231,8 @@ TEST(Run, AFirmwareThatNeverConnectsEndsAsACrash) {
 TEST(Run, GarbageFromTheFirmwareIsCountedNotFatalAndTheChecksJudgeTheRest) {
   const RunResult r = runScenario(scripted("--garbage"), {});
   EXPECT_EQ(r.verdict, Verdict::Fail) << r.reason;  // it never reports state, pose or loop timing
-  EXPECT_TRUE(check(r, "commands").passed);
-  EXPECT_FALSE(check(r, "loop_time").passed);
+  EXPECT_TRUE(check(r, "commands").passed());
+  EXPECT_FALSE(check(r, "loop_time").passed());
   EXPECT_GE(r.reached, SimTime::seconds(4.99));
 }
 
@@ -274,7 +331,7 @@ TEST(Run, AScenarioSpeaksItsOwnDbcLenientlyAndReportsWhatWasTolerated) {
                                    (dir / "s.yaml").string(), dir);
   EXPECT_EQ(s.catalogue.dbc, (dir / "dbc" / "ours.dbc").lexically_normal().string());
   const RunResult r = runScenario(s, {dir / "out", false});
-  EXPECT_EQ(check(r, "protocol").passed, true);
+  EXPECT_EQ(check(r, "protocol").passed(), true);
   ASSERT_EQ(r.dbc_warnings.size(), 1u);
   EXPECT_NE(r.dbc_warnings[0].find("ours.dbc:13:3: node-list-continued"), std::string::npos) << r.dbc_warnings[0];
   writeReports(s, r, dir / "out");

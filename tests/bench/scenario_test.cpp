@@ -182,6 +182,20 @@ TEST(Scenario, EveryExampleInItsDocReads) {
   EXPECT_GE(examples, 1);
 }
 
+TEST(Scenario, ReadsRealTimeKeysAndABoardNeedsALinkUrl) {
+  const Scenario s = parseScenario("timing: realtime\nfirmware: board\nlink: socketcan://can0\n"
+                                   "realtime: {lateness_budget: 2 ms, priority: 50, reset_at_start: true}\n",
+                                   "s.yaml");
+  EXPECT_EQ(s.loop.timing, Timing::Realtime);
+  EXPECT_EQ(s.firmware.kind, FirmwareSpec::Kind::Board);
+  EXPECT_EQ(s.loop.realtime.lateness_budget, SimTime::ms(2));
+  EXPECT_EQ(s.loop.realtime.priority, 50);
+  EXPECT_TRUE(s.loop.realtime.reset_at_start);
+  EXPECT_NE(errorOf("firmware: board\n").find("link: a board is on a link URL"), std::string::npos) << errorOf("firmware: board\n");
+  EXPECT_NE(errorOf("timing: real\n").find("s.yaml:1:9: timing"), std::string::npos) << errorOf("timing: real\n");
+  EXPECT_NE(errorOf("realtime: {priority: 100}\n").find("realtime.priority"), std::string::npos);
+}
+
 TEST(Scenario, EveryShippedScenarioLoads) {
   for (const auto& f : std::filesystem::directory_iterator(HIL_SOURCE_DIR "/bench/scenarios")) {
     SCOPED_TRACE(f.path().string());

@@ -20,7 +20,8 @@ struct QueueHal final : Hal {
   std::deque<Frame> rx;
   std::vector<Frame> tx;
   std::uint32_t clock_ns = 0;
-  std::uint64_t micros() override { return 0; }
+  std::uint64_t now_us = 0;  // the target's own clock (free-running)
+  std::uint64_t micros() override { return now_us; }
   bool receive(Frame& out) override {
     if (rx.empty()) return false;
     out = rx.front();
@@ -229,6 +230,28 @@ TEST(Firmware, AsksForAResetOnTheBenchsCommand) {
   Firmware fw(RobotConfig{}, hal);
   fw.handle(msg::pack(msg::BenchControl{.command = msg::Command::Reset, .mode = msg::BenchControl::Mode::Lockstep}), 0);
   EXPECT_TRUE(fw.resetRequested());
+}
+
+TEST(FreeRunLoop, KeepsTheRealTimeBenchsClockOffsetFromItsTimeMarksWithoutJumpingItsOwn) {
+  QueueHal hal;
+  Firmware fw(RobotConfig{}, hal);
+  FreeRunLoop loop(hal);
+  hal.now_us = 250000;  // booted 250 ms before the bench's t = 0
+  loop.poll(fw);
+  EXPECT_EQ(loop.benchOffset(), 0);
+  hal.rx.push_back(mark(0));
+  loop.poll(fw);
+  EXPECT_EQ(loop.benchOffset(), -250000);
+  hal.now_us = 1250100;  // the bench's second mark, read 100 µs after it went
+  hal.rx.push_back(mark(1000000));
+  loop.poll(fw);
+  EXPECT_EQ(loop.benchOffset(), -250100);
+  // Past 2^40 µs the 40-bit mark wraps; the offset does not.
+  const std::uint64_t wrap = std::uint64_t{1} << 40;
+  hal.now_us = wrap + 250100 + 7;
+  hal.rx.push_back(mark(7));
+  loop.poll(fw);
+  EXPECT_EQ(loop.benchOffset(), -250100);
 }
 
 TEST(LockstepLoop, UnwrapsThe40BitSyncTime) {

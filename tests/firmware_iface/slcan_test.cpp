@@ -2,10 +2,39 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include "firmware_iface/can_frame.hpp"
+#include "firmware_iface/serial_port.hpp"
+#include "firmware_iface/transport.hpp"
 
 namespace hil::fwif {
 namespace {
+
+// Why openSerialPort refused `path` ("" when it opened).
+std::string refusal(const std::string& path, const std::string& scheme) {
+  try {
+    ::close(openSerialPort(path, 115200, scheme));
+  } catch (const TransportError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(SerialPort, ALineAnotherProgramHoldsIsBusyNotShared) {
+  const PtyPair pty = openPtyPair("slcan");
+  const int first = openSerialPort(pty.name, 921600, "slcan");
+  EXPECT_EQ(refusal(pty.name, "slcan"), "slcan://" + pty.name + ": busy: another process holds it (flock)");
+  ::close(first);
+  EXPECT_EQ(refusal(pty.name, "slcan"), "");  // free once closed
+  ::close(pty.master);
+  ::close(pty.slave);
+}
+
+TEST(SerialPort, AMissingDeviceOrOneThatIsNoTerminalSaysWhich) {
+  EXPECT_EQ(refusal("/dev/hilbench-no-such-tty", "slcan"), "slcan:///dev/hilbench-no-such-tty: open: No such file or directory");
+  EXPECT_EQ(refusal("/dev/null", "cobs"), "cobs:///dev/null: not a serial device or pty");
+}
 
 TEST(Slcan, EncodesEachFrameKind) {
   CanFrame f;

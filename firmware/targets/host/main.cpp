@@ -51,8 +51,10 @@ int run(hil::fwif::Transport& link, const Options& o) {
     if (free_running) {
       const std::uint32_t next_us = fw.pollFreeRunning();
       if (!fw.hal().waitForFrame(microseconds(next_us < 100000 ? next_us : 100000), status) &&
-          status != hil::fwif::IoStatus::Timeout)
-        return status == hil::fwif::IoStatus::Closed ? 0 : (g_stop != 0 ? 0 : 1);
+          status != hil::fwif::IoStatus::Timeout) {
+        if (status == hil::fwif::IoStatus::Closed || g_stop != 0) break;
+        return 1;
+      }
       continue;
     }
     if (!fw.hal().waitForFrame(kPollTick, status)) {
@@ -65,9 +67,9 @@ int run(hil::fwif::Transport& link, const Options& o) {
     fw.pollLockstep();
   }
   if (o.verbose)
-    std::fprintf(stderr, "hil_fw_host: %s: %u cycles, %u frames, %u unknown, %u bad, %d resets\n", link.url().c_str(),
-                 fw.firmware().cyclesRun(), fw.firmware().counters().frames, fw.firmware().counters().unknown_frames,
-                 fw.firmware().counters().bad_frames, fw.resets());
+    std::fprintf(stderr, "hil_fw_host: %s: %u cycles, %u frames, %u unknown, %u bad, %d resets, bench clock %+lld us\n",
+                 link.url().c_str(), fw.firmware().cyclesRun(), fw.firmware().counters().frames, fw.firmware().counters().unknown_frames,
+                 fw.firmware().counters().bad_frames, fw.resets(), static_cast<long long>(fw.benchClockOffset()));
   return 0;
 }
 

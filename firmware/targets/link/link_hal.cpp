@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "firmware/core/lockstep.hpp"
+#include "firmware_iface/posix_io.hpp"
 
 namespace hil::fwlink {
 
@@ -37,11 +38,24 @@ std::uint32_t LinkHal::cycles() {
   return static_cast<std::uint32_t>(std::chrono::steady_clock::now().time_since_epoch().count());
 }
 
+// A link's own wait may round up to the kernel's tick (a socket timeout: 4 ms at HZ=250), which
+// a free-running loop waiting for its next cycle would see as jitter: a short wait on a link
+// with a descriptor takes what it holds first and waits the rest in a ppoll (µs). Long waits
+// (lockstep's poll tick) keep the link's own, one system call.
+fwif::Received LinkHal::receiveWithin(std::chrono::microseconds timeout) {
+  constexpr std::chrono::microseconds kShort{20000};
+  const int fd = link_.readableFd();
+  if (fd < 0 || timeout.count() == 0 || timeout >= kShort) return link_.receive(timeout);
+  if (fwif::Received r = link_.receive(std::chrono::microseconds(0)); r.status != fwif::IoStatus::Timeout) return r;
+  if (fwif::posix::waitFor(fd, false, timeout) == fwif::posix::Wait::Timeout) return {};
+  return link_.receive(std::chrono::microseconds(0));
+}
+
 bool LinkHal::waitForFrame(std::chrono::microseconds timeout, fwif::IoStatus& status) {
   status = fwif::IoStatus::Ok;
   if (pending_) return true;
   for (;;) {
-    const fwif::Received r = link_.receive(timeout);
+    const fwif::Received r = receiveWithin(timeout);
     status = r.status;
     if (r.status != fwif::IoStatus::Ok) return false;
     if (r.frame.fd || r.frame.rtr || r.frame.len > 8) {  // a classic-CAN controller never sees these

@@ -43,6 +43,7 @@ class LinkHal final : public fw::Hal {
   std::uint64_t ignored() const { return ignored_; }
 
  private:
+  fwif::Received receiveWithin(std::chrono::microseconds timeout);
   fwif::Transport& link_;
   CycleClock clock_;
   std::uint64_t sync_us_ = 0;  // the latest SYNC's time (simulated cycle clock)

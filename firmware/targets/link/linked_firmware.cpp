@@ -28,6 +28,7 @@ void LinkedFirmware::resetIfAsked() {
   if (!core_->resetRequested()) return;
   core_ = std::make_unique<fw::Firmware>(config_, hal_);
   lockstep_.restarted();
+  free_.restarted(*core_);
   ++resets_;
 }
 

@@ -29,6 +29,7 @@ class LinkedFirmware {
   LinkHal& hal() { return hal_; }
   const fw::Firmware& firmware() const { return *core_; }
   int resets() const { return resets_; }
+  std::int64_t benchClockOffset() const { return free_.benchOffset(); }  // µs, free-running: bench − this clock
 
  private:
   void resetIfAsked();
