@@ -23,7 +23,6 @@ const std::vector<faults::FaultDef>& validated(const std::vector<faults::FaultDe
 }
 
 constexpr std::string_view kTimingNames[] = {"lockstep", "realtime"};
-constexpr std::uint64_t kTime40 = (std::uint64_t{1} << 40) - 1;  // TIME_MARK.TimeUs is 40 bits
 
 }  // namespace
 
@@ -135,13 +134,13 @@ LoopEnd ClosedLoop::exchange(SimTime t) {
   stop_.from_firmware = std::move(out.from_firmware);
   stop_.arrived.clear();
   boundaries_.fromFirmware(t, stop_.from_firmware);
+  takeFirmwareFrames(t, out.status == fwif::StepOutcome::Status::Done);  // a failed stop's commands are not obeyed
   switch (out.status) {
     case fwif::StepOutcome::Status::Done: break;
-    case fwif::StepOutcome::Status::Timeout: takeFirmwareFrames(t, false); return LoopEnd::FirmwareHang;
-    case fwif::StepOutcome::Status::Closed: takeFirmwareFrames(t, false); return LoopEnd::FirmwareGone;
-    case fwif::StepOutcome::Status::Error: takeFirmwareFrames(t, false); return LoopEnd::LinkError;
+    case fwif::StepOutcome::Status::Timeout: return LoopEnd::FirmwareHang;
+    case fwif::StepOutcome::Status::Closed: return LoopEnd::FirmwareGone;
+    case fwif::StepOutcome::Status::Error: return LoopEnd::LinkError;
   }
-  takeFirmwareFrames(t, true);
   wakeup_ = out.next_wakeup;
   return LoopEnd::Reached;
 }
@@ -162,9 +161,7 @@ LoopEnd ClosedLoop::realtimeStop(SimTime t) {
     }
   }
   if (t >= next_time_mark_) {  // the bench's clock, first: a board reads the step's timestamps with it
-    fwif::CanFrame mark;
-    catalogue_.encode(fwif::Group::TimeMark, {static_cast<double>(static_cast<std::uint64_t>(t.count()) & kTime40)}, mark);
-    inputs_.insert(inputs_.begin(), {t, mark});
+    if (fwif::CanFrame mark; lockstep_.timeMark(t, mark)) inputs_.insert(inputs_.begin(), {t, mark});
     next_time_mark_ = time_sync_ > SimTime::zero() ? t + time_sync_ : SimTime::max();
   }
   sending_.clear();

@@ -10,9 +10,11 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 
+#include "bench/checks/check.hpp"
 #include "common/error.hpp"
 
 namespace hil::bench {
@@ -30,11 +32,15 @@ void sleepUntilNs(std::int64_t deadline) {
   }
 }
 
-double quantileUs(std::vector<std::int32_t> v, double q) {
-  if (v.empty()) return 0.0;
-  const auto i = static_cast<std::size_t>(q * static_cast<double>(v.size() - 1));
-  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(i), v.end());
-  return v[i];
+struct Quantiles {
+  double p50, p99, max;  // µs
+};
+
+// The checks' quantile over one sorted copy; back in whole µs, as recorded.
+Quantiles quantilesUs(std::vector<std::int64_t> v) {
+  std::sort(v.begin(), v.end());
+  const auto us = [&](double q) { return std::round(quantileMs(v, q) * 1e3); };
+  return {us(0.5), us(0.99), us(1.0)};
 }
 
 }  // namespace
@@ -140,7 +146,7 @@ SimTime RealtimePacer::sinceStart(std::int64_t mono_ns) const { return SimTime::
 
 fwif::IoStatus RealtimePacer::readUntil(SimTime t, fwif::Transport& link, std::vector<fwif::TimedFrame>& out) {
   const std::int64_t deadline = deadlineNs(t);
-  if (sent_ns_ != 0) work_us_.push_back(static_cast<std::int32_t>(std::min<std::int64_t>((nowNs() - sent_ns_) / 1000, INT32_MAX)));
+  if (sent_ns_ != 0) work_us_.push_back((nowNs() - sent_ns_) / 1000);
   const int fd = link.readableFd();
   if (fd >= 0) armTimer(deadline);
   for (;;) {
@@ -161,9 +167,9 @@ fwif::IoStatus RealtimePacer::readUntil(SimTime t, fwif::Transport& link, std::v
       continue;  // a hang-up shows as Closed from receive()
     }
     const fwif::Received r = link.receive(std::chrono::microseconds((deadline - now + 999) / 1000));
-    if (r.status == fwif::IoStatus::Ok) take(r, out);
-    else if (r.status != fwif::IoStatus::Timeout) return r.status;
     if (r.status == fwif::IoStatus::Timeout) sleepUntilNs(deadline);  // a wait that rounds early waits out the rest
+    else if (r.status == fwif::IoStatus::Ok) take(r, out);
+    else return r.status;
   }
 }
 
@@ -188,9 +194,8 @@ fwif::IoStatus RealtimePacer::send(SimTime t, fwif::Transport& link, std::span<c
   const fwif::IoStatus s = frames.empty() ? fwif::IoStatus::Ok : link.sendAll(frames);
   sent_ns_ = nowNs();
   const SimTime late = SimTime::us(std::max<std::int64_t>(0, (sent_ns_ - deadlineNs(t)) / 1000));
-  const auto us = static_cast<std::int32_t>(std::min<std::int64_t>(late.count(), INT32_MAX));
-  step_us_.push_back(us);
-  frame_us_.insert(frame_us_.end(), frames.size(), us);
+  step_us_.push_back(late.count());
+  frame_us_.insert(frame_us_.end(), frames.size(), late.count());
   late_ += late > def_.lateness_budget ? 1 : 0;
   missed_ += late >= step_ ? 1 : 0;
   lateness_.record(t, late, def_.lateness_budget, step_);
@@ -203,15 +208,16 @@ BenchTiming RealtimePacer::timing() const {
   b.frames = frame_us_.size();
   b.late_steps = late_;
   b.missed = missed_;
-  b.step_p50_us = quantileUs(step_us_, 0.5);
-  b.step_p99_us = quantileUs(step_us_, 0.99);
-  b.step_max_us = quantileUs(step_us_, 1.0);
-  b.frame_p50_us = quantileUs(frame_us_, 0.5);
-  b.frame_p99_us = quantileUs(frame_us_, 0.99);
-  b.frame_max_us = quantileUs(frame_us_, 1.0);
-  b.work_p50_us = quantileUs(work_us_, 0.5);
-  b.work_p99_us = quantileUs(work_us_, 0.99);
-  b.work_max_us = quantileUs(work_us_, 1.0);
+  const Quantiles step = quantilesUs(step_us_), frame = quantilesUs(frame_us_), work = quantilesUs(work_us_);
+  b.step_p50_us = step.p50;
+  b.step_p99_us = step.p99;
+  b.step_max_us = step.max;
+  b.frame_p50_us = frame.p50;
+  b.frame_p99_us = frame.p99;
+  b.frame_max_us = frame.max;
+  b.work_p50_us = work.p50;
+  b.work_p99_us = work.p99;
+  b.work_max_us = work.max;
   b.budget = def_.lateness_budget;
   b.scheduling = scheduling_;
   b.before_start = before_start_;

@@ -119,8 +119,8 @@ class RealtimePacer {
   std::int64_t realtime_offset_ = 0;  // CLOCK_REALTIME − CLOCK_MONOTONIC, for kernel receive stamps
   std::int64_t last_heard_ns_ = 0;    // the firmware's last frame (or the start)
   BenchLateness lateness_;
-  std::vector<std::int32_t> step_us_, frame_us_;  // lateness of every step and frame, µs
-  std::vector<std::int32_t> work_us_;             // from a step's send to the next wait, µs
+  std::vector<std::int64_t> step_us_, frame_us_;  // lateness of every step and frame, µs
+  std::vector<std::int64_t> work_us_;             // from a step's send to the next wait, µs
   std::int64_t sent_ns_ = 0;                      // when the last step's frames went out
   std::uint64_t late_ = 0, missed_ = 0, before_start_ = 0;
   std::string scheduling_ = "normal";

@@ -32,6 +32,10 @@ std::span<const std::string_view> deliveryNames() {
   return kNames;
 }
 
+bool LockstepBench::timeMark(SimTime t, CanFrame& out) const {
+  return catalogue_.encode(Group::TimeMark, {static_cast<double>(static_cast<std::uint64_t>(t.count()) & time_mask_)}, out);
+}
+
 bool LockstepBench::latched() const {
   switch (options_.delivery) {
     case Delivery::Exact: return false;
@@ -94,7 +98,7 @@ StepOutcome::Status LockstepBench::begin(SimTime t, std::span<const TimedFrame> 
     if (mark && in.at != group) {
       group = in.at;
       CanFrame m;
-      catalogue_.encode(Group::TimeMark, {static_cast<double>(static_cast<std::uint64_t>(in.at.count()) & time_mask_)}, m);
+      timeMark(in.at, m);
       batch_.push_back(m);
       ++marks_;
     }

@@ -85,6 +85,9 @@ class LockstepBench {
   std::optional<Delivery> declared() const { return declared_; }
   const LockstepOptions& options() const { return options_; }
   std::uint64_t timeMarks() const { return marks_; }  // TIME_MARKs sent
+  // TIME_MARK(t), the time modulo the link's width (also a real-time bench's clock for a
+  // free-running firmware); false when the catalogue has no TIME_MARK.
+  bool timeMark(SimTime t, CanFrame& out) const;
 
  private:
   Transport& link_;

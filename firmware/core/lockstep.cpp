@@ -23,6 +23,15 @@ std::uint64_t unwrap40(std::uint64_t t40, std::uint64_t ref_us) {
   return t;
 }
 
+std::uint64_t nearest40(std::uint64_t t40, std::int64_t guess) {
+  constexpr std::int64_t kWrap = std::int64_t{1} << 40;
+  const std::int64_t g = guess > 0 ? guess : 0;
+  std::int64_t t = (g & ~(kWrap - 1)) | static_cast<std::int64_t>(t40 & static_cast<std::uint64_t>(kWrap - 1));
+  if (t - g > kWrap / 2 && t >= kWrap) t -= kWrap;
+  else if (g - t > kWrap / 2) t += kWrap;
+  return static_cast<std::uint64_t>(t);
+}
+
 Frame makeStepDone(std::uint64_t time_us, std::uint64_t next_wakeup_delay_us) {
   // A wake-up further away than the field holds asks for the latest it can; the firmware asks
   // again at that stop. Only kNoWakeup itself means "not until new input". The time wraps at

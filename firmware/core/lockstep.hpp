@@ -21,6 +21,9 @@ bool parseSync(const Frame& f, std::uint64_t& time_us);
 bool parseTimeMark(const Frame& f, std::uint64_t& time_us);
 // The 64-bit time a 40-bit one stands for: the first not earlier than `ref_us` (the last known time).
 std::uint64_t unwrap40(std::uint64_t t40, std::uint64_t ref_us);
+// The 64-bit time with these 40 low bits nearest `guess`, behind it or ahead (a free-running
+// target reading a real-time bench's TIME_MARK, which may be behind its guess).
+std::uint64_t nearest40(std::uint64_t t40, std::int64_t guess);
 // STEP_DONE for the SYNC at time_us, asking to run again after next_wakeup_delay_us (saturating
 // at kNoWakeup − 1, 16.7 s); pass kNoWakeup to wait for input instead.
 Frame makeStepDone(std::uint64_t time_us, std::uint64_t next_wakeup_delay_us);

@@ -43,21 +43,6 @@ bool LockstepLoop::answer(Firmware& firmware, std::uint64_t t40) {
   return hal_.transmit(makeStepDone(t40, next));
 }
 
-namespace {
-
-// The 64-bit time with these 40 low bits nearest `guess`: a mark may be behind this clock's guess
-// of the bench's time (unwrap40 only goes forward).
-std::uint64_t nearest40(std::uint64_t t40, std::int64_t guess) {
-  constexpr std::int64_t kWrap = std::int64_t{1} << 40;
-  const std::int64_t g = guess > 0 ? guess : 0;
-  std::int64_t t = (g & ~(kWrap - 1)) | static_cast<std::int64_t>(t40 & static_cast<std::uint64_t>(kWrap - 1));
-  if (t - g > kWrap / 2 && t >= kWrap) t -= kWrap;
-  else if (g - t > kWrap / 2) t += kWrap;
-  return static_cast<std::uint64_t>(t);
-}
-
-}  // namespace
-
 std::uint32_t FreeRunLoop::poll(Firmware& firmware) {
   Frame f;
   while (hal_.receive(f)) {
