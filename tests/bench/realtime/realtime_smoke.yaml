@@ -16,5 +16,6 @@ checks:
   latency: {max: 50 ms}
   loop_time: {max_us: 40000, max_overruns: 1000}  # LOOP_TIMING measures the host's scheduler here
   # A descheduled stand-in skips control cycles (counted as overruns) and their gyro integration:
-  # measured mean heading error 0.0183 rad in one run against the reference estimator's 0.0091.
-  estimator: {heading_mean: 0.03, heading_margin: 0.015}
+  # measured mean heading error 0.0183 rad in one run against the reference estimator's 0.0091,
+  # and a largest heading error of 0.067 rad in two runs (at 11.4 s and 27.2 s, no stall near).
+  estimator: {heading_mean: 0.03, heading_margin: 0.015, heading_max: 0.12}
