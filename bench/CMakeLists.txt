@@ -20,6 +20,7 @@ hil_add_module(bench
     ${CHECK_SOURCES}
     closed_loop.cpp
     realtime_pacer.cpp
+    recheck.cpp
     firmware_attachment.cpp
     firmware_process.cpp
     outcome.cpp
@@ -37,6 +38,7 @@ hil_add_module(bench
     taps/progress_tap.cpp
     taps/trajectory_tap.cpp
     trajectory_picture.cpp
+    truth_log.cpp
     verdict.cpp
   PUBLIC_DEPS hil::sensors hil::firmware_iface hil::fault_injection
   PRIVATE_DEPS hil::firmware_link yaml-cpp SQLite::SQLite3 nlohmann_json::nlohmann_json opencv_core opencv_imgproc PNG::PNG)

@@ -36,15 +36,18 @@ void decodeFirmwareFrames(std::span<const fwif::CanFrame> frames, SimTime t, std
 void applyFirmwareCommands(std::span<const DecodedFrame> frames, SimTime t, plant::Plant& plant, FirmwareState& state,
                            const faults::Boundaries& at) {
   for (const DecodedFrame& d : frames) {
-    if (const auto w = d.as<fwif::views::WheelCmd>()) {
-      plant.commandWheels(at.wheels({w->left_rpm, w->right_rpm}), t);
-      ++state.wheel_commands;
-    } else if (const auto m = d.as<fwif::views::MechCmd>()) {
-      plant.commandMechanisms(at.mechanisms({m->brush, m->turntable, m->feed, m->serve_wheel}));
-      ++state.mech_commands;
-    } else if (fwif::info(d.group).direction != fwif::Direction::FromFirmware || d.group == fwif::Group::StepDone) {
+    if (const auto w = d.as<fwif::views::WheelCmd>()) plant.commandWheels(at.wheels({w->left_rpm, w->right_rpm}), t);
+    else if (const auto m = d.as<fwif::views::MechCmd>()) plant.commandMechanisms(at.mechanisms({m->brush, m->turntable, m->feed, m->serve_wheel}));
+  }
+  countCommands(frames, state);
+}
+
+void countCommands(std::span<const DecodedFrame> frames, FirmwareState& state) {
+  for (const DecodedFrame& d : frames) {
+    if (d.group == fwif::Group::WheelCmd) ++state.wheel_commands;
+    else if (d.group == fwif::Group::MechCmd) ++state.mech_commands;
+    else if (fwif::info(d.group).direction != fwif::Direction::FromFirmware || d.group == fwif::Group::StepDone)
       ++state.unknown_frames;  // not a firmware report either: a bench→firmware group coming back, a stale STEP_DONE
-    }
   }
 }
 

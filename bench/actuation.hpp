@@ -26,8 +26,11 @@ void decodeFirmwareFrames(std::span<const fwif::CanFrame> frames, SimTime t, std
 // frames leave it as it is.
 void keepReport(const DecodedFrame& d, SimTime t, FirmwareState& state);
 // Applies the commands among `frames` to `plant` at time t, as the actuator interceptors of
-// `at` let them through, and keeps the firmware's reports in `state`.
+// `at` let them through, and counts them in `state` (countCommands).
 void applyFirmwareCommands(std::span<const DecodedFrame> frames, SimTime t, plant::Plant& plant, FirmwareState& state,
                            const faults::Boundaries& at);
+// Counts the commands among `frames` (and groups no firmware sends) in `state`, as applying
+// them does: what an offline re-check does instead of applying them.
+void countCommands(std::span<const DecodedFrame> frames, FirmwareState& state);
 
 }  // namespace hil::bench

@@ -56,6 +56,8 @@ class BenchLateness {
     SimTime from, to;  // first late deadline .. a step after the bench caught up (frames queued meanwhile are read by then)
     SimTime worst;     // the largest lateness in it
   };
+  BenchLateness() = default;
+  explicit BenchLateness(std::vector<Span> spans) : spans_(std::move(spans)) {}  // as recorded (an offline re-check)
   // Why (a, b] cannot be trusted to the firmware ("the bench was 31.2 ms late at 5.001 s"), or
   // nullopt: the bench kept its budget there.
   std::optional<std::string> during(SimTime a, SimTime b) const;

@@ -43,7 +43,7 @@ std::string junitXml(const Scenario& s, const RunResult& r) {
   int skipped = 0;
   for (const CheckResult& c : r.checks) {
     failures += c.failed() ? 1 : 0;
-    skipped += c.status == CheckStatus::Inconclusive ? 1 : 0;
+    skipped += c.status == CheckStatus::Inconclusive || c.status == CheckStatus::NotJudged ? 1 : 0;
   }
   std::ostringstream x;
   const std::string suite = "hilbench." + s.name;
@@ -61,9 +61,9 @@ std::string junitXml(const Scenario& s, const RunResult& r) {
   x << "</testcase>\n";
   for (const CheckResult& c : r.checks) {
     x << "    <testcase classname=\"" << xmlEscape(suite) << "\" name=\"" << xmlEscape(c.name) << "\">";
-    if (!c.passed()) {  // failed, or inconclusive: JUnit's skipped, with the reason
+    if (!c.passed()) {  // failed; inconclusive or not judged: JUnit's skipped, with the reason
       const char* tag = c.failed() ? "failure" : "skipped";
-      const std::string message = c.failed() ? c.summary : "inconclusive: the bench was late; " + c.summary;
+      const std::string message = c.status == CheckStatus::Inconclusive ? "inconclusive: the bench was late; " + c.summary : c.summary;
       x << "<" << tag << " message=\"" << xmlEscape(message) << "\">" << xmlEscape("budget: " + c.budget) << "\n";
       for (const Evidence& e : c.evidence)
         x << xmlEscape(formatSeconds(e.t) + ": " + e.what + (e.frame.empty() ? "" : " [" + e.frame + "]")) << "\n";
@@ -83,7 +83,10 @@ std::string verdictTable(const Scenario& s, const RunResult& r) {
                                       : "%s (seed %llu): %.1f s simulated in %.2f s wall (%.0fx)\n",
                 s.name.c_str(), static_cast<unsigned long long>(s.loop.seed), r.reached.toSeconds(), r.wall_seconds, rtf);
   t << b;
-  if (const auto& bt = r.bench_timing) {
+  if (!r.rechecked.empty()) {
+    t << "  rechecked offline, " << r.stops << " stops, from " << r.rechecked << "\n";
+    b[0] = '\0';
+  } else if (const auto& bt = r.bench_timing) {
     std::snprintf(b, sizeof b,
                   "  realtime: bench lateness p50 %.0f / p99 %.0f / max %.0f us (own work per step p99 %.0f / max %.0f us); %llu of %llu "
                   "steps over the %.0f us budget, %llu deadlines missed; %s\n",
@@ -108,7 +111,8 @@ std::string verdictTable(const Scenario& s, const RunResult& r) {
     for (const std::string& w : r.dbc_warnings) t << "              " << w << "\n";
   }
   for (const CheckResult& c : r.checks) {
-    std::snprintf(b, sizeof b, "  %-4s %-10s ", c.passed() ? "ok" : (c.failed() ? "FAIL" : "INCONCLUSIVE"), c.name.c_str());
+    const char* status = c.passed() ? "ok" : c.failed() ? "FAIL" : c.status == CheckStatus::NotJudged ? "--" : "INCONCLUSIVE";
+    std::snprintf(b, sizeof b, "  %-4s %-10s ", status, c.name.c_str());
     t << b << c.summary << "\n";
     for (const Evidence& e : c.evidence) t << "              " << formatSeconds(e.t) << ": " << e.what << (e.frame.empty() ? "" : "  [" + e.frame + "]") << "\n";
   }

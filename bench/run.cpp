@@ -1,5 +1,6 @@
 #include "bench/run.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <memory>
@@ -11,6 +12,7 @@
 #include "bench/taps/frame_log_tap.hpp"
 #include "bench/taps/nmea_tap.hpp"
 #include "bench/taps/progress_tap.hpp"
+#include "bench/truth_log.hpp"
 #include "common/error.hpp"
 #include "firmware_iface/frame_log.hpp"
 
@@ -37,25 +39,6 @@ Verdict loopVerdict(LoopEnd end, bool interrupted, const Scenario& s, SimTime re
     return Verdict::Error;
   }
   return Verdict::Pass;
-}
-
-// Fail when a check failed (the reason names them); else inconclusive when a check could not
-// judge because the bench was late (naming those); else pass.
-void judgeChecks(RunResult& r) {
-  std::string failed, inconclusive;
-  for (const CheckResult& c : r.checks) {
-    if (c.failed()) failed += (failed.empty() ? "" : ", ") + c.name;
-    if (c.status == CheckStatus::Inconclusive) inconclusive += (inconclusive.empty() ? "" : ", ") + c.name;
-  }
-  if (!failed.empty()) {
-    r.verdict = Verdict::Fail;
-    r.reason = "failed: " + failed + (inconclusive.empty() ? "" : "; inconclusive: " + inconclusive);
-  } else if (!inconclusive.empty()) {
-    r.verdict = Verdict::Inconclusive;
-    r.reason = "inconclusive (the bench was late): " + inconclusive;
-  } else {
-    r.reason = "all " + std::to_string(r.checks.size()) + " checks passed";
-  }
 }
 
 double secondsSince(std::chrono::steady_clock::time_point start) {
@@ -93,6 +76,29 @@ struct NmeaOutput {
 
 }  // namespace
 
+void judgeChecks(RunResult& r) {
+  std::string failed, inconclusive, not_judged;
+  const auto add = [](std::string& list, const std::string& name) { list += (list.empty() ? "" : ", ") + name; };
+  for (const CheckResult& c : r.checks) {
+    if (c.failed()) add(failed, c.name);
+    if (c.status == CheckStatus::Inconclusive) add(inconclusive, c.name);
+    if (c.status == CheckStatus::NotJudged) add(not_judged, c.name);
+  }
+  const std::string unjudged = not_judged.empty() ? "" : "; not judged: " + not_judged;
+  if (!failed.empty()) {
+    r.verdict = Verdict::Fail;
+    r.reason = "failed: " + failed + (inconclusive.empty() ? "" : "; inconclusive: " + inconclusive) + unjudged;
+  } else if (!inconclusive.empty()) {
+    r.verdict = Verdict::Inconclusive;
+    r.reason = "inconclusive (the bench was late): " + inconclusive + unjudged;
+  } else if (!not_judged.empty()) {
+    const std::size_t n = static_cast<std::size_t>(std::count(not_judged.begin(), not_judged.end(), ',')) + 1;
+    r.reason = "all " + std::to_string(r.checks.size() - n) + " judged checks passed" + unjudged;
+  } else {
+    r.reason = "all " + std::to_string(r.checks.size()) + " checks passed";
+  }
+}
+
 RunResult runScenario(const Scenario& s, const RunOptions& opt) {
   const auto wall_start = std::chrono::steady_clock::now();
   using Kind = FirmwareSpec::Kind;
@@ -114,12 +120,17 @@ RunResult runScenario(const Scenario& s, const RunOptions& opt) {
   r.firmware = firmware.identity();
   r.firmware_hash = firmware.hash();
   std::optional<fwif::FrameLog> log;
-  if (!opt.out.empty()) log.emplace(fwif::FrameLog::Paths{opt.out / "frames.log", {}, {}});
+  std::optional<TruthLogWriter> truth_log;  // what `hilbench check --log` needs besides the frames
+  if (!opt.out.empty()) {
+    log.emplace(fwif::FrameLog::Paths{opt.out / "frames.log", {}, {}});
+    truth_log.emplace(opt.out / "truth.bin");
+  }
   std::vector<std::unique_ptr<Check>> checks = s.checks.make({catalogue, s.loop.plant, s.loop.sensors});
   if (!firmware.connected()) {
     r.verdict = Verdict::Crash;
     r.reason = firmware.failure();
     for (auto& c : checks) r.checks.push_back(c->finish(SimTime::zero(), true));
+    if (truth_log) truth_log->finish({SimTime::zero(), SimTime::zero(), true, r.verdict, r.reason, {}, {}, {}});
     return r;
   }
   ClosedLoopDef def = s.loop;
@@ -129,6 +140,7 @@ RunResult runScenario(const Scenario& s, const RunOptions& opt) {
   std::optional<FrameLogTap> log_tap;
   if (log) loop.addTap(log_tap.emplace(*log));
   for (auto& c : checks) loop.addTap(*c);
+  if (truth_log) loop.addTap(*truth_log);
   TrajectoryTap trajectory(loop.plant().truth(), loop.faults().windows());
   loop.addTap(trajectory);
   std::optional<ProgressTap> progress;
@@ -155,6 +167,9 @@ RunResult runScenario(const Scenario& s, const RunOptions& opt) {
     if (const std::string note = firmware.exitNote(); !note.empty()) r.reason += "; " + note;
   const bool failed_firmware = end != LoopEnd::Reached && end != LoopEnd::Ended;
   for (auto& c : checks) r.checks.push_back(c->finish(loop.plant().now(), failed_firmware));
+  const bool truth_written =
+      !truth_log || truth_log->finish({loop.plant().now(), r.reached, failed_firmware, r.verdict, r.reason, loop.plant().truth(),
+                                       loop.faults().windows(), loop.pacer() ? loop.pacer()->lateness().spans() : std::vector<BenchLateness::Span>{}});
   if (r.verdict == Verdict::Pass) judgeChecks(r);
   r.fault_windows = loop.faults().windows();
   r.trajectory = trajectory.finish(loop.plant().truth());
@@ -162,6 +177,10 @@ RunResult runScenario(const Scenario& s, const RunOptions& opt) {
   if (log && !log->flush()) {
     r.verdict = Verdict::Error;
     r.reason = "frames.log could not be written completely (disk full?)";
+  }
+  if (!truth_written) {
+    r.verdict = Verdict::Error;
+    r.reason = "truth.bin could not be written completely (disk full?)";
   }
   r.wall_seconds = secondsSince(wall_start);
   return r;

@@ -1,9 +1,10 @@
 #pragma once
 // One bench run of a scenario: attaches the firmware (bench/firmware_attachment.hpp), builds the
 // closed loop with the scenario's faults at its boundaries, registers the taps — the checks,
-// the trajectory, the frame log, the progress line and the end conditions (Standby for a
-// while, an interrupt) — runs to the scenario's duration, an end condition or a firmware
-// failure, and returns the verdict with its evidence.
+// the trajectory, the frame log and the truth log (what `hilbench check --log` judges again),
+// the progress line and the end conditions (Standby for a while, an interrupt) — runs to the
+// scenario's duration, an end condition or a firmware failure, and returns the verdict with
+// its evidence.
 
 #include <csignal>
 #include <cstdint>
@@ -45,6 +46,7 @@ struct RunResult {
   };
   std::optional<Nmea> nmea;                       // the GNSS's NMEA output, when the scenario had one
   std::optional<BenchTiming> bench_timing;        // a realtime run: the bench's own lateness
+  std::string rechecked;                          // an offline re-check: what it judged ("frames.log + truth.bin"); empty for a run
 };
 
 struct RunOptions {
@@ -56,5 +58,10 @@ struct RunOptions {
 // Throws ConfigError when the scenario cannot run as given (a firmware that cannot start, a
 // link that cannot open); everything the firmware does wrong is in the result.
 RunResult runScenario(const Scenario& scenario, const RunOptions& options);
+
+// The verdict of a run that reached its end, from its checks: Fail when one failed (the reason
+// names them), else Inconclusive when one could not judge because the bench was late, else
+// Pass; checks not judged (an offline re-check without truth) are named, and do not pass.
+void judgeChecks(RunResult& r);
 
 }  // namespace hil::bench

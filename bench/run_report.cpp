@@ -102,6 +102,7 @@ std::string reportJson(const Scenario& s, const RunResult& r) {
   j["wall_time_s"] = r.wall_seconds;
   j["real_time_factor"] = realTimeFactor(r);
   j["timing"] = r.bench_timing ? "realtime" : "lockstep";
+  if (!r.rechecked.empty()) j["rechecked_from"] = r.rechecked;  // hilbench check --log: judged again, offline
   j["lockstep_stops"] = r.stops;
   j["lockstep"] = {{"delivery", r.delivery}, {"time_marks", r.time_marks}};
   if (const auto& b = r.bench_timing)  // the bench's own lateness: what a realtime verdict rests on

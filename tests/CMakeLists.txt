@@ -181,7 +181,7 @@ hil_add_test(hil_firmware_tests
 
 hil_add_test(hil_bench_tests
   SOURCES bench/checks_test.cpp bench/closed_loop_test.cpp bench/delivery_test.cpp bench/estimator_test.cpp bench/map_check_test.cpp
-          bench/nmea_test.cpp bench/oracle_checks_test.cpp bench/realtime_test.cpp bench/run_report_test.cpp bench/run_test.cpp
+          bench/nmea_test.cpp bench/oracle_checks_test.cpp bench/realtime_test.cpp bench/recheck_test.cpp bench/run_report_test.cpp bench/run_test.cpp
           bench/scenario_test.cpp
   DEPS hil::bench hil::firmware_link
   LABELS bench)

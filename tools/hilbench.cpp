@@ -2,6 +2,8 @@
 //   hilbench run SCENARIO.yaml [--out DIR] [--seed N] [--firmware reference|exec:CMD] [--link URL]
 //                              [--duration "60 s"] [--quiet] [--json]
 //   hilbench check SCENARIO.yaml     parse and validate only
+//   hilbench check SCENARIO.yaml --log frames.log [--truth truth.bin] [--out DIR] [--quiet] [--json]
+//                                    judge a recorded run again (its truth.bin beside the log, if there)
 //   hilbench campaign CAMPAIGN.yaml [--jobs N] [--shard K/N] [--out DIR] [--db FILE] [--firmware …]
 //   hilbench merge OUT.db SHARD.db…  combine shard databases
 //   hilbench report DB [--html DIR] [--junit FILE]
@@ -28,6 +30,7 @@
 
 #include "bench/campaign_report.hpp"
 #include "bench/campaign_runner.hpp"
+#include "bench/recheck.hpp"
 #include "bench/report.hpp"
 #include "bench/run.hpp"
 #include "bench/run_report.hpp"
@@ -183,11 +186,30 @@ int run(const RunArgs& a) {
   const RunResult r = runScenario(s, opt);
   writeReports(s, r, out);
   if (a.json) std::cout << reportJson(s, r);
-  else if (!a.quiet) std::cout << verdictTable(s, r) << "reports in " << out.string() << "/ (report.json, junit.xml, frames.log, trajectory.png)\n";
+  else if (!a.quiet) std::cout << verdictTable(s, r) << "reports in " << out.string() << "/ (report.json, junit.xml, frames.log, truth.bin, trajectory.png)\n";
   return exitStatus(r.verdict);
 }
 
-int check(const std::string& path) {
+struct CheckArgs {
+  std::string scenario, log, truth, out;
+  bool quiet = false, json = false;
+};
+
+// Judges a recorded run again, offline: the same report files and exit status as `run`.
+int recheck(const CheckArgs& a) {
+  const Scenario s = loadScenario(a.scenario);
+  RecheckInput in{a.log, a.truth.empty() ? truthBeside(a.log) : std::filesystem::path(a.truth)};
+  const RunResult r = recheckRun(s, in);
+  if (!a.out.empty()) writeReports(s, r, a.out);
+  if (a.json) std::cout << reportJson(s, r);
+  else if (!a.quiet) std::cout << verdictTable(s, r) << (a.out.empty() ? "" : "reports in " + a.out + "/ (report.json, junit.xml, trajectory.png)\n");
+  return exitStatus(r.verdict);
+}
+
+int check(const CheckArgs& a) {
+  if (!a.log.empty()) return recheck(a);
+  if (!a.truth.empty() || !a.out.empty()) throw hil::ConfigError("check", "--truth and --out go with --log (a recorded run to judge)");
+  const std::string& path = a.scenario;
   const Scenario s = loadScenario(path);
   std::printf("%s: ok — %zu balls listed + %d scattered, %.0f s, seed %llu, firmware %s\n", s.name.c_str(),
               s.loop.plant.balls.size(), s.loop.plant.scatter.count, s.duration.toSeconds(),
@@ -237,12 +259,17 @@ int main(int argc, char** argv) {
   CLI::App* cm = app.add_subcommand("compare", "compare two campaign databases (exit 1 on regressions)");
   cm->add_option("a", cmp_a, "reference database")->required();
   cm->add_option("b", cmp_b, "database under test")->required();
-  std::string to_check;
-  CLI::App* c = app.add_subcommand("check", "parse and validate a scenario");
-  c->add_option("scenario", to_check, "scenario file (YAML)")->required()->check(CLI::ExistingFile);
+  CheckArgs ck;
+  CLI::App* c = app.add_subcommand("check", "validate a scenario; with --log, judge a recorded run again by its checks");
+  c->add_option("scenario,--scenario", ck.scenario, "scenario file (YAML): its checks and budgets")->required()->check(CLI::ExistingFile);
+  c->add_option("--log", ck.log, "a frame log: a run's frames.log or a candump -l capture")->check(CLI::ExistingFile);
+  c->add_option("--truth", ck.truth, "the run's truth.bin (default: beside the log, if there)")->check(CLI::ExistingFile);
+  c->add_option("--out", ck.out, "write report.json, junit.xml and trajectory.png here");
+  c->add_flag("-q,--quiet", ck.quiet, "no table; the exit status says it");
+  c->add_flag("--json", ck.json, "print report.json to stdout");
   CLI11_PARSE(app, argc, argv);
   try {
-    if (c->parsed()) return check(to_check);
+    if (c->parsed()) return check(ck);
     if (cp->parsed()) return campaign(ca);
     if (mg->parsed()) return merge(merge_files);
     if (rp->parsed()) return report(report_db, html, junit);

@@ -9,8 +9,31 @@ std::string_view toString(CheckStatus s) {
     case CheckStatus::Passed: return "passed";
     case CheckStatus::Failed: return "failed";
     case CheckStatus::Inconclusive: return "inconclusive";
+    case CheckStatus::NotJudged: return "not judged";
   }
   return "?";
+}
+
+namespace {
+
+class NotJudged final : public Check {
+ public:
+  NotJudged(std::string name, std::string why) {
+    r_.name = std::move(name);
+    r_.status = CheckStatus::NotJudged;
+    r_.summary = "not judged: " + std::move(why);
+  }
+  void observe(const Observation&) override {}
+  CheckResult finish(SimTime, bool) override { return r_; }
+
+ private:
+  CheckResult r_;
+};
+
+}  // namespace
+
+std::unique_ptr<Check> notJudged(std::string name, std::string why) {
+  return std::make_unique<NotJudged>(std::move(name), std::move(why));
 }
 
 void fail(CheckResult& r, SimTime t, std::string what, const fwif::CanFrame* frame) {

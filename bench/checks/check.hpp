@@ -39,8 +39,9 @@ struct Evidence {
 
 // A real-time run's bench can be late itself (descheduled, a slow step); a timing check that
 // measured across such a moment cannot blame the firmware: Inconclusive, with that evidence.
-enum class CheckStatus : std::uint8_t { Passed, Failed, Inconclusive };
-std::string_view toString(CheckStatus s);  // "passed", "failed", "inconclusive"
+// An offline re-check without the run's truth cannot judge a check that compares with it: NotJudged.
+enum class CheckStatus : std::uint8_t { Passed, Failed, Inconclusive, NotJudged };
+std::string_view toString(CheckStatus s);  // "passed", "failed", "inconclusive", "not judged"
 
 struct CheckResult {
   std::string name;
@@ -59,6 +60,9 @@ class Check : public StopTap {
   // The run ended at `end` (early, or with a firmware failure when `firmware_failed`).
   virtual CheckResult finish(SimTime end, bool firmware_failed) = 0;
 };
+
+// A check that cannot judge at all (`why`: "no truth"): it observes nothing and ends NotJudged.
+std::unique_ptr<Check> notJudged(std::string name, std::string why);
 
 // What a check may need to know about the run besides its budgets.
 struct CheckContext {

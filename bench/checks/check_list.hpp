@@ -3,7 +3,8 @@
 // this folder — `<name>_check.hpp` with its budgets (kName, kAbout, describe(), validate()) and
 // its makeCheck() factory, `<name>_check.cpp` with the Check (CMake picks it up) — and one
 // entry in this list; its YAML keys, their docs (docs/scenario.md, checked by a test), their
-// validation and its place in every run follow.
+// validation and its place in every run follow. A check that reads frames alone says
+// kFramesOnly = true: it then judges an offline re-check without the run's truth too.
 
 #include "bench/checks/check_set.hpp"
 #include "bench/checks/command_check.hpp"

@@ -13,6 +13,14 @@
 
 namespace hil::bench {
 
+// A check whose definition says kFramesOnly = true reads frames alone; any other may compare
+// with the plant's truth (the safe default for a new check).
+template <class Def>
+constexpr bool framesOnly() {
+  if constexpr (requires { Def::kFramesOnly; }) return Def::kFramesOnly;
+  else return false;
+}
+
 template <class... Defs>
 class CheckSet {
  public:
@@ -29,11 +37,15 @@ class CheckSet {
   void validate(const std::string& at = "checks") const {
     (std::get<Defs>(defs_).validate(at + "." + Defs::kName), ...);
   }
-  // Every enabled check, in list order (the report's order).
-  std::vector<std::unique_ptr<Check>> make(const CheckContext& context) const {
+  // Every enabled check, in list order (the report's order). Without the plant's truth (an
+  // offline re-check of frames alone) a check that needs it is made not judged: only those whose
+  // definition says kFramesOnly judge.
+  std::vector<std::unique_ptr<Check>> make(const CheckContext& context, bool with_truth = true) const {
     std::vector<std::unique_ptr<Check>> out;
-    const auto add = [&](const auto& def) {
-      if (def.enabled) out.push_back(makeCheck(def, context));
+    const auto add = [&]<class Def>(const Def& def) {
+      if (!def.enabled) return;
+      if (with_truth || framesOnly<Def>()) out.push_back(makeCheck(def, context));
+      else out.push_back(notJudged(Def::kName, "no truth (the run's truth.bin) to compare with"));
     };
     (add(std::get<Defs>(defs_)), ...);
     return out;

@@ -13,6 +13,7 @@ namespace hil::bench {
 struct CommandCheckDef {
   static constexpr const char* kName = "commands";
   static constexpr const char* kAbout = "every wheel command within the motors' limits";
+  static constexpr bool kFramesOnly = true;  // judges the frames alone: an offline re-check needs no truth
 
   bool enabled = true;
   double max_rpm = 200.0;       // |wheel target| allowed (the motors' top speed)

@@ -13,6 +13,7 @@ namespace hil::bench {
 struct CycleCheckDef {
   static constexpr const char* kName = "cycles";
   static constexpr const char* kAbout = "periodic firmware messages on time, a steady heartbeat";
+  static constexpr bool kFramesOnly = true;  // judges the frames alone: an offline re-check needs no truth
 
   bool enabled = true;
   SimTime tolerance = SimTime::ms(1);       // allowed deviation of each interval from the DBC cycle time

@@ -13,6 +13,7 @@ namespace hil::bench {
 struct LatencyCheckDef {
   static constexpr const char* kName = "latency";
   static constexpr const char* kAbout = "a wheel command soon after each sensor frame";
+  static constexpr bool kFramesOnly = true;  // judges the frames alone: an offline re-check needs no truth
 
   bool enabled = true;
   SimTime max = SimTime::ms(10);  // sensor frame → the firmware's next wheel command

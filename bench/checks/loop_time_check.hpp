@@ -13,6 +13,7 @@ namespace hil::bench {
 struct LoopTimeCheckDef {
   static constexpr const char* kName = "loop_time";
   static constexpr const char* kAbout = "the firmware's own loop timing";
+  static constexpr bool kFramesOnly = true;  // judges the frames alone: an offline re-check needs no truth
 
   bool enabled = true;
   int max_us = 2000;     // LOOP_TIMING.MaxLoopUs

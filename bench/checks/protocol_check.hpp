@@ -13,6 +13,7 @@ namespace hil::bench {
 struct ProtocolCheckDef {
   static constexpr const char* kName = "protocol";
   static constexpr const char* kAbout = "frames the catalogue can decode";
+  static constexpr bool kFramesOnly = true;  // judges the frames alone: an offline re-check needs no truth
 
   bool enabled = true;
   int max_bad_frames = 0;  // firmware frames the catalogue cannot decode (unknown id, wrong length)

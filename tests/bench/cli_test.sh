@@ -25,6 +25,21 @@ PY
 [ $rc -eq 1 ] || fail "a firmware failing checks: exit $rc, expected 1"
 grep -q '<failure' "$out/garbage/junit.xml" || fail "junit.xml lists no failure"
 
+# A recorded run judged again offline: the run's exit status, the same report files.
+"$hilbench" check "$src/bench/scenarios/smoke.yaml" --log "$out/smoke/frames.log" --out "$out/again" --quiet; rc=$?
+[ $rc -eq 0 ] || fail "smoke rechecked: exit $rc, expected 0"
+for f in report.json junit.xml trajectory.png; do [ -s "$out/again/$f" ] || fail "smoke rechecked: no $f"; done
+grep -q '"rechecked_from": ".*truth.bin"' "$out/again/report.json" || fail "smoke rechecked: report.json does not say from what"
+"$hilbench" check "$src/bench/scenarios/smoke.yaml" --log "$out/garbage/frames.log" --quiet; rc=$?
+[ $rc -eq 1 ] || fail "garbage rechecked: exit $rc, expected 1"
+mkdir "$out/frames_only" && cp "$out/smoke/frames.log" "$out/frames_only/"
+msg=$("$hilbench" check "$src/bench/scenarios/smoke.yaml" --log "$out/frames_only/frames.log"); rc=$?
+[ $rc -eq 0 ] || fail "frames alone: exit $rc, expected 0"
+echo "$msg" | grep -q "not judged: serve, mission" || fail "frames alone: the truth-based checks are not named: $msg"
+msg=$("$hilbench" check "$src/bench/scenarios/smoke.yaml" --truth "$out/smoke/truth.bin" 2>&1); rc=$?
+[ $rc -eq 2 ] || fail "--truth without --log: exit $rc, expected 2"
+echo "$msg" | grep -q "go with --log" || fail "--truth without --log message: $msg"
+
 printf 'plant:\n  scatter: {count: -3}\n' > "$out/bad.yaml"
 msg=$("$hilbench" check "$out/bad.yaml" 2>&1); rc=$?
 [ $rc -eq 2 ] || fail "bad scenario: exit $rc, expected 2"

@@ -11,6 +11,7 @@
 #include "bench/run_report.hpp"
 #include "common/error.hpp"
 #include "common/text_file.hpp"
+#include "tests/bench/run_helpers.hpp"
 #include "firmware_iface/robot_dbc.hpp"
 
 namespace hil::bench {
@@ -18,19 +19,11 @@ namespace {
 
 std::string slurp(const std::filesystem::path& p) { return readTextFile(p).value_or(""); }
 
-std::filesystem::path outDir(const std::string& name) {
-  const auto d = std::filesystem::temp_directory_path() / ("hil_run_test_" + std::to_string(::getpid())) / name;
-  std::filesystem::remove_all(d);
-  return d;
-}
+std::filesystem::path outDir(const std::string& name) { return run_helpers::outDir("hil_run_test", name); }
 
-Scenario shipped(const char* name) { return loadScenario(std::string(HIL_SOURCE_DIR "/bench/scenarios/") + name); }
-
-const CheckResult& check(const RunResult& r, const std::string& name) {
-  for (const CheckResult& c : r.checks)
-    if (c.name == name) return c;
-  throw std::runtime_error("no check " + name);
-}
+using run_helpers::check;
+using run_helpers::scripted;
+using run_helpers::shipped;
 
 // A frames.log up to and with the firmware's last frame (candump lines, channel f2b).
 std::string untilTheFirmwaresLastFrame(const std::string& log) {
@@ -169,14 +162,6 @@ TEST(Run, TheHostFirmwareProcessGivesTheSameFramesAsTheInProcessOne) {
   EXPECT_NE(hosted.firmware.find("hil_fw_host"), std::string::npos);
   EXPECT_EQ(hosted.delivery, "latched (the firmware declared latched)");
   EXPECT_TRUE(slurp(a / "frames.log") == slurp(b / "frames.log")) << "host and in-process frames differ";
-}
-
-Scenario scripted(const std::string& args) {
-  Scenario s = shipped("smoke.yaml");
-  s.duration = SimTime::s(5);
-  s.loop.lockstep.step_timeout = std::chrono::milliseconds(300);
-  s.firmware = parseFirmwareSpec(std::string("exec:") + HIL_SCRIPTED_FIRMWARE + " {link} " + args);
-  return s;
 }
 
 TEST(Run, AFirmwareDeclaringLatchedButReactingToEachInputShowsItsLatencyFromThePublishTime) {

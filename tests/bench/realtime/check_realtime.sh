@@ -4,7 +4,8 @@
 # bench's own lateness and the measured latency in the report (a timing check passes, or is
 # inconclusive where the bench itself was late, and says so); with an artificial 100 ms stall of the bench
 # (the test-only --test-bench-stall), the timing checks it spoils say inconclusive, never
-# failed, and the verdict is inconclusive (exit 4, junit skipped); and hil_fw_host as a board
+# failed, and the verdict is inconclusive (exit 4, junit skipped), and so it is when its logs
+# are judged again offline (hilbench check --log); and hil_fw_host as a board
 # already running on a serial line (a socat pty pair) that the bench only opens.
 # Usage: check_realtime.sh HILBENCH HIL_FW_HOST SOURCE_DIR
 set -u
@@ -63,6 +64,19 @@ host="exec:$fw --free-running"
 run unix 0,4 "$host"
 run slcan_pty 0,4 "$host" --link slcan://pty
 run stall 4 "$host" --test-bench-stall "30 s+100 ms"
+
+# The stalled run judged again offline from its logs (frames.log + truth.bin, with the bench's
+# late spans): inconclusive again, each check's status and figures as in the run.
+"$bench" check "$scenario" --log "$out/stall/frames.log" --out "$out/stall_again" -q; rc=$?
+[ $rc -eq 4 ] || fail "stall, rechecked offline: exit $rc, expected 4"
+/usr/bin/python3 - "$out/stall/report.json" "$out/stall_again/report.json" <<'PY' || fail "stall, rechecked offline: report"
+import json, sys
+run, again = (json.load(open(f)) for f in sys.argv[1:])
+assert again["verdict"] == run["verdict"] == "inconclusive", (run["verdict"], again["verdict"])
+for a, b in zip(run["checks"], again["checks"]):  # evidence may name a late span's final extent
+    assert (a["name"], a["status"], a["metrics"]) == (b["name"], b["status"], b["metrics"]), (a["name"], a["status"], b["status"])
+print("stall, rechecked offline:", again["verdict"], "-", again["reason"])
+PY
 
 # A board: a device already running on a serial line the bench only opens (firmware: board).
 # hil_fw_host is that device on one end of a socat pty pair, the bench on the other.
