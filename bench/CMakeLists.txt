@@ -25,6 +25,7 @@ hil_add_module(bench
     firmware_process.cpp
     outcome.cpp
     nmea.cpp
+    nmea_output.cpp
     reference_estimator.cpp
     reference_route.cpp
     report.cpp
@@ -34,7 +35,6 @@ hil_add_module(bench
     sensor_frames.cpp
     taps/end_conditions.cpp
     taps/frame_log_tap.cpp
-    taps/nmea_tap.cpp
     taps/progress_tap.cpp
     taps/trajectory_tap.cpp
     trajectory_picture.cpp

@@ -8,9 +8,9 @@
 
 #include "bench/closed_loop.hpp"
 #include "bench/firmware_attachment.hpp"
+#include "bench/nmea_output.hpp"
 #include "bench/taps/end_conditions.hpp"
 #include "bench/taps/frame_log_tap.hpp"
-#include "bench/taps/nmea_tap.hpp"
 #include "bench/taps/progress_tap.hpp"
 #include "bench/truth_log.hpp"
 #include "common/error.hpp"
@@ -55,22 +55,26 @@ std::string describeDelivery(const fwif::LockstepBench& l) {
   return mode + " (" + declared + ")";
 }
 
-// The GNSS's NMEA port and its tap, when the scenario asks for one; its path goes to stderr at
-// once, so a reader can open it before the first fix.
+// The GNSS's NMEA port and its writer (at the loop's boundaries, after the faults), when the
+// scenario asks for one; its path goes to stderr at once, so a reader can open it before the
+// first fix.
 struct NmeaOutput {
   std::optional<NmeaPort> port;
-  std::optional<NmeaTap> tap;
-  NmeaOutput(const sensors::GnssDef& gnss, const fwif::Catalogue& catalogue) {
+  std::optional<NmeaWriter> writer;
+  NmeaOutput(const ClosedLoopDef& def, const fwif::Catalogue& catalogue, faults::Boundaries& boundaries) {
+    const sensors::GnssDef& gnss = def.sensors.gnss;
     if (gnss.nmea_port.empty()) return;
-    std::vector<NmeaSentence> sentences;
-    for (const std::string& n : gnss.nmea_sentences) sentences.push_back(*nmeaSentenceNamed(n));  // validated
+    NmeaWriterDef w{{}, gnss.nmea_only, gnss.nmea_velocity_noise};
+    for (const std::string& n : gnss.nmea_sentences) w.sentences.push_back(*nmeaSentenceNamed(n));  // validated
     try {
       port.emplace(NmeaPort::open(gnss.nmea_port, gnss.nmea_baud));
     } catch (const std::runtime_error& e) {  // a missing, busy or unusable device: the scenario cannot run
       throw ConfigError("sensors.gnss.nmea_port", e.what());
     }
     std::fprintf(stderr, "GNSS NMEA on %s\n", port->path().c_str());
-    tap.emplace(catalogue, std::move(sentences), *port);
+    writer.emplace(catalogue, std::move(w), *port, boundaries, Rng::stream(def.seed, "gnss.nmea"));
+    boundaries.plant_step.push_back(&*writer);
+    boundaries.frame_to_firmware.push_back(&*writer);
   }
 };
 
@@ -145,8 +149,7 @@ RunResult runScenario(const Scenario& s, const RunOptions& opt) {
   loop.addTap(trajectory);
   std::optional<ProgressTap> progress;
   if (opt.progress) loop.addTap(progress.emplace(s.name, s.duration));
-  NmeaOutput nmea(s.loop.sensors.gnss, catalogue);
-  if (nmea.tap) loop.addTap(*nmea.tap);
+  NmeaOutput nmea(def, catalogue, loop.boundaries());
   StandbyEnd standby(s.end_after_standby);
   InterruptEnd interrupt(opt.interrupted);
   loop.addTap(standby);
@@ -173,7 +176,7 @@ RunResult runScenario(const Scenario& s, const RunOptions& opt) {
   if (r.verdict == Verdict::Pass) judgeChecks(r);
   r.fault_windows = loop.faults().windows();
   r.trajectory = trajectory.finish(loop.plant().truth());
-  if (nmea.tap) r.nmea = {nmea.port->path(), nmea.tap->written(), nmea.tap->dropped()};
+  if (nmea.writer) r.nmea = {nmea.port->path(), nmea.writer->written(), nmea.writer->dropped(), nmea.writer->damaged()};
   if (log && !log->flush()) {
     r.verdict = Verdict::Error;
     r.reason = "frames.log could not be written completely (disk full?)";

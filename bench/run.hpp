@@ -43,6 +43,7 @@ struct RunResult {
   struct Nmea {
     std::string port;                             // what a reader opened
     std::uint64_t written = 0, dropped = 0;       // sentences
+    std::uint64_t damaged = 0;                    // sentences a fault (gnss garbage) damaged
   };
   std::optional<Nmea> nmea;                       // the GNSS's NMEA output, when the scenario had one
   std::optional<BenchTiming> bench_timing;        // a realtime run: the bench's own lateness

@@ -117,7 +117,8 @@ std::string reportJson(const Scenario& s, const RunResult& r) {
                          {"scheduling", b->scheduling},
                          {"frames_before_start", b->before_start},
                          {"reset_before_start", b->reset_before_start}};
-  if (r.nmea) j["gnss_nmea"] = {{"port", r.nmea->port}, {"sentences_written", r.nmea->written}, {"sentences_dropped", r.nmea->dropped}};
+  if (r.nmea) j["gnss_nmea"] = {{"port", r.nmea->port}, {"sentences_written", r.nmea->written}, {"sentences_dropped", r.nmea->dropped},
+                         {"sentences_damaged", r.nmea->damaged}};
   const fwif::TransportStats& l = r.link_stats;
   j["link"] = {{"url", r.link},
                {"frames_sent", l.sent},

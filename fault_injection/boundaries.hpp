@@ -2,13 +2,14 @@
 // The run loop's named boundaries, where interceptors see and change what crosses them: the
 // plant step (a clock tick, for schedules), sensor samples before they become frames, frames
 // to the firmware as each plant step publishes them (before their SYNC, in either delivery),
-// frames from the firmware after STEP_DONE, and the actuator
-// commands as the plant obeys them. Fault models are the first interceptors; anything that
+// frames from the firmware after STEP_DONE, the actuator commands as the plant obeys them, and
+// the text lines the bench writes on a serial port beside the link (GNSS as NMEA). Fault models are the first interceptors; anything that
 // must act at one of these places (a recorder, a byte-level corrupter) registers the same way.
 // The loop calls the interceptors of a boundary in registration order; with none registered
 // the data pass untouched. Interceptors are owned elsewhere and outlive the loop.
 
 #include <span>
+#include <string>
 #include <vector>
 
 #include "common/sim_time.hpp"
@@ -43,6 +44,14 @@ class FrameInterceptor {
   virtual void frames(SimTime t, std::vector<fwif::CanFrame>& frames) = 0;
 };
 
+class LineInterceptor {
+ public:
+  virtual ~LineInterceptor() = default;
+  // A line (with its "\r\n") the bench writes at t on a serial port beside the link — a GNSS
+  // NMEA sentence — changed in place, as its reader should get it.
+  virtual void line(SimTime t, std::string& line) = 0;
+};
+
 class ActuatorInterceptor {
  public:
   virtual ~ActuatorInterceptor() = default;
@@ -57,6 +66,7 @@ struct Boundaries {
   std::vector<FrameInterceptor*> frame_to_firmware;
   std::vector<FrameInterceptor*> frame_from_firmware;
   std::vector<ActuatorInterceptor*> actuator;
+  std::vector<LineInterceptor*> serial_line;
 
   void afterStep(SimTime t, const plant::Truth& truth, std::span<const plant::PlantEvent> events) const {
     for (StepInterceptor* i : plant_step) i->afterStep(t, truth, events);
@@ -69,6 +79,9 @@ struct Boundaries {
   }
   void fromFirmware(SimTime t, std::vector<fwif::CanFrame>& f) const {
     for (FrameInterceptor* i : frame_from_firmware) i->frames(t, f);
+  }
+  void serialLine(SimTime t, std::string& line) const {
+    for (LineInterceptor* i : serial_line) i->line(t, line);
   }
   plant::WheelCommand wheels(plant::WheelCommand cmd) const {
     for (const ActuatorInterceptor* i : actuator) i->wheels(cmd);

@@ -11,7 +11,7 @@ FaultSchedule::FaultSchedule(const std::vector<FaultDef>& faults, std::uint64_t 
   for (std::size_t i = 0; i < faults.size(); ++i) {
     const std::string stream = "fault." + std::to_string(i);
     faults_.push_back({faults[i], WindowClock(faults[i].schedule, Rng::stream(seed, stream + ".schedule")),
-                       Rng::stream(seed, stream)});
+                       Rng::stream(seed, stream), Rng::stream(seed, stream + ".line")});
     if (faults_.back().def.name.empty())
       faults_.back().def.name = std::string(toString(faults[i].target)) + "." + std::string(toString(faults[i].mode));
   }

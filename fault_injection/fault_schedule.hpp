@@ -29,6 +29,8 @@ struct ActiveFault {
   FaultDef def;
   WindowClock clock;
   Rng rng;
+  Rng line_rng{0};       // "fault.<index>.line": its draws on serial lines, apart from the samples'
+                         // (a run with NMEA sends the firmware what one without it does)
   bool active = false;   // its window is open at the last step
   // Per-window state, reset when a window opens:
   std::uint64_t samples = 0;                  // Rate: samples seen in the window

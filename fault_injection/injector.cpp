@@ -7,7 +7,8 @@ FaultInjector::FaultInjector(const std::vector<FaultDef>& faults, std::uint64_t 
       sensors_(schedule_),
       to_firmware_(schedule_, Target::ToFirmware, firmware_reset),
       from_firmware_(schedule_, Target::FromFirmware),
-      actuators_(schedule_) {}
+      actuators_(schedule_),
+      lines_(schedule_) {}
 
 void FaultInjector::attach(Boundaries& b) {
   b.plant_step.push_back(&schedule_);
@@ -15,6 +16,7 @@ void FaultInjector::attach(Boundaries& b) {
   b.frame_to_firmware.push_back(&to_firmware_);
   b.frame_from_firmware.push_back(&from_firmware_);
   b.actuator.push_back(&actuators_);
+  b.serial_line.push_back(&lines_);
 }
 
 }  // namespace hil::faults

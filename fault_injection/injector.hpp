@@ -1,7 +1,8 @@
 #pragma once
 // The injector: the scenario's faults, registered as interceptors at the run loop's boundaries
 // (fault_injection/boundaries.hpp) — the schedule after each plant step, the sensor faults on
-// samples, the frame faults on both directions of the link, the actuator faults on commands.
+// samples, the frame faults on both directions of the link, the actuator faults on commands,
+// the line faults on the serial lines beside the link (NMEA).
 // Each fault has its own random stream ("fault.<index>") from the run seed. With no fault
 // defined every interceptor returns at once; with none active the data pass untouched. Every
 // window that opened is listed for the report.
@@ -13,6 +14,7 @@
 #include "fault_injection/boundaries.hpp"
 #include "fault_injection/fault_schedule.hpp"
 #include "fault_injection/frame_faults.hpp"
+#include "fault_injection/line_faults.hpp"
 #include "fault_injection/sensor_faults.hpp"
 
 namespace hil::faults {
@@ -36,6 +38,7 @@ class FaultInjector {
   SensorFaults sensors_;
   FrameFaults to_firmware_, from_firmware_;
   ActuatorFaults actuators_;
+  LineFaults lines_;
 };
 
 }  // namespace hil::faults

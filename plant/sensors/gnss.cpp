@@ -21,6 +21,8 @@ void GnssDef::validate(const std::string& at) const {
   for (const std::string& n : nmea_sentences) v.check(n == "GGA" || n == "RMC" || n == "VTG", "nmea_sentences", "each must be GGA, RMC or VTG", n);
   v.check(nmea_port.empty() || !nmea_sentences.empty(), "nmea_sentences", "must name at least one sentence when nmea_port is set");
   v.check(nmea_baud > 0, "nmea_baud", "must be > 0", nmea_baud);
+  v.check(!nmea_only || !nmea_port.empty(), "nmea_only", "needs an nmea_port to send the GNSS on");
+  v.check(nmea_velocity_noise >= 0.0, "nmea_velocity_noise", "must be >= 0", nmea_velocity_noise);
 }
 
 Gnss::Gnss(const GnssDef& def)

@@ -35,10 +35,13 @@ struct GnssDef {
   FixQuality quality = FixQuality::Dgps;     // SBAS-corrected
   int satellites = 14;          // typical open-sky BeiDou + GPS count
   double hdop = 0.9;
-  // The same fixes as NMEA 0183 on a serial port, beside GNSS_FIX on the CAN link (bench/taps/nmea_tap.hpp).
+  // The same fixes as NMEA 0183 on a serial port, beside GNSS_FIX on the CAN link or instead of
+  // it (bench/nmea_output.hpp).
   std::string nmea_port;                                  // "": none; "pty": a new pseudo-terminal; else a device
   std::vector<std::string> nmea_sentences{"GGA", "RMC", "VTG"};  // each fix as these, in this order
   int nmea_baud = 115200;                                 // the device's rate (a pty has none)
+  bool nmea_only = false;                                 // GNSS on NMEA alone: no GNSS_STATUS/GNSS_FIX on the link
+  double nmea_velocity_noise = 0.05;                      // m/s, σ per horizontal axis of the reported velocity
 
   // The keys of `sensors.gnss` (common/config_archive.hpp).
   template <class A>
@@ -51,6 +54,8 @@ struct GnssDef {
     a.field("nmea_port", nmea_port, "", "NMEA 0183 output beside the CAN link: \"pty\" (a new pseudo-terminal) or a serial device; empty: none");
     a.field("nmea_sentences", nmea_sentences, "", "the sentences sent for each fix: GGA, RMC, VTG");
     a.field("nmea_baud", nmea_baud, "baud", "the serial device's rate");
+    a.field("nmea_only", nmea_only, "", "true: GNSS on NMEA alone, no GNSS_STATUS or GNSS_FIX on the link (a board reading its GNSS on a UART)");
+    a.field("nmea_velocity_noise", nmea_velocity_noise, "m/s", "white, per horizontal axis, on the speed and course the sentences report");
   }
 
   void validate(const std::string& at = "gnss") const;

@@ -96,6 +96,25 @@ TEST(Run, RefusesAnNmeaPortThatCannotOpenNamingTheKeyAndTheDevice) {
   }
 }
 
+TEST(Run, NmeaOnlyGnssGoesToItsPortAloneAndLeavesTheLink) {
+  Scenario s = shipped("smoke.yaml");
+  s.duration = SimTime::s(5);
+  s.loop.sensors.gnss.nmea_port = "pty";  // unread: after one write timeout its sentences are counted as dropped
+  s.loop.sensors.gnss.nmea_only = true;
+  const auto out = outDir("nmea-only");
+  const RunResult r = runScenario(s, {out, false});
+  ASSERT_TRUE(r.nmea.has_value());
+  EXPECT_EQ(r.nmea->written + r.nmea->dropped, 3u * 50u);  // GGA, RMC and VTG for 5 s of 10 Hz fixes
+  const std::string log = slurp(out / "frames.log");
+  const fwif::Catalogue cat = fwif::Catalogue::robot();
+  for (const fwif::Group g : {fwif::Group::GnssFix, fwif::Group::GnssStatus}) {
+    char id[16];
+    std::snprintf(id, sizeof id, " b2f %03X#", cat.messageOf(g)->id);
+    EXPECT_EQ(log.find(id), std::string::npos) << id << " went to the firmware";
+  }
+  EXPECT_NE(log.find(" b2f 201#"), std::string::npos);  // the other sensors still do
+}
+
 // The key a refused real-time set-up names, and its message ("" when it ran).
 std::pair<std::string, std::string> refusal(Scenario s) {
   try {

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -382,6 +384,53 @@ TEST(FaultInjector, ActuatorFaultsChangeTheCommandsAsObeyedAndResetIsSentOncePer
   inj.at.toFirmware(SimTime::s(2), f);
   ASSERT_EQ(f.size(), 1u);
   EXPECT_EQ(f[0].id, 0x011u);
+}
+
+// "$…*hh\r\n" with the XOR of the body as hh.
+bool validNmea(const std::string& line) {
+  const std::size_t star = line.rfind('*');
+  if (line.empty() || line[0] != '$' || star == std::string::npos || star + 5 != line.size() || line.substr(star + 3) != "\r\n")
+    return false;
+  unsigned x = 0;
+  for (std::size_t i = 1; i < star; ++i) x ^= static_cast<unsigned char>(line[i]);
+  char hex[3];
+  std::snprintf(hex, sizeof hex, "%02X", x);
+  return line.compare(star + 1, 2, hex) == 0;
+}
+
+TEST(LineFaults, EachDamageLeavesALineNoNmeaReaderAcceptsStillEndingItsLine) {
+  const std::string gga = "$GPGGA,092750.000,5321.6802,N,00630.3372,W,1,8,1.03,61.7,M,55.2,M,,*76\r\n";
+  ASSERT_TRUE(validNmea(gga));
+  Rng rng(5);
+  for (const LineDamage how : {LineDamage::Checksum, LineDamage::Character, LineDamage::Cut, LineDamage::Noise})
+    for (int i = 0; i < 50; ++i) {
+      std::string line = gga;
+      damageLine(line, how, rng);
+      EXPECT_FALSE(validNmea(line)) << static_cast<int>(how) << ": " << line;
+      EXPECT_EQ(line.substr(line.size() - 2), "\r\n");
+      EXPECT_EQ(line.find('\n'), line.size() - 1) << "one line stays one line";
+      if (how == LineDamage::Noise) {
+        EXPECT_EQ(line.find('$'), std::string::npos);
+      }
+    }
+}
+
+TEST(LineFaults, OnlyAnOpenGnssGarbageWindowDamagesLines) {
+  FaultDef garbage{.target = Target::Gnss, .mode = Mode::Garbage};
+  garbage.schedule.at = SimTime::s(1);
+  garbage.schedule.duration = SimTime::s(1);
+  FaultDef noise{.target = Target::Gnss, .mode = Mode::Noise};  // acts on the fixes, not the lines
+  noise.magnitude = 1.0;
+  FaultInjector injector({garbage, noise}, 9, fwif::CanFrame{});
+  Boundaries b;
+  injector.attach(b);
+  const std::string gga = "$GPGGA,092750.000,5321.6802,N,00630.3372,W,1,8,1.03,61.7,M,55.2,M,,*76\r\n";
+  for (const auto& [at, damaged] : {std::pair{SimTime::ms(500), false}, {SimTime::ms(1500), true}, {SimTime::ms(2500), false}}) {
+    b.afterStep(at, plant::Truth{}, {});
+    std::string line = gga;
+    b.serialLine(at, line);
+    EXPECT_EQ(line != gga, damaged) << at.toSeconds() << " s: " << line;
+  }
 }
 
 TEST(FaultDefinition, RejectsAModeTheTargetDoesNotHaveAndImpossibleParameters) {

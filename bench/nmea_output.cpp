@@ -1,4 +1,4 @@
-#include "bench/taps/nmea_tap.hpp"
+#include "bench/nmea_output.hpp"
 
 #include <fcntl.h>
 #include <poll.h>
@@ -21,7 +21,7 @@ namespace {
 constexpr int kWriteTimeoutMs = 200;  // a reader slower than this loses sentences (counted)
 
 NmeaFix fixFrom(const fwif::views::GnssFix& fix, const std::optional<fwif::views::GnssStatus>& status, SimTime t,
-                const Eigen::Vector2d& velocity) {
+                const Eigen::Vector2d& velocity) {  // m/s, east and north
   NmeaFix f;
   f.t = t;
   f.lat_deg = fix.latitude;
@@ -82,18 +82,35 @@ bool NmeaPort::write(const std::string& sentence, int timeout_ms) {
   return true;
 }
 
-NmeaTap::NmeaTap(const fwif::Catalogue& catalogue, std::vector<NmeaSentence> sentences, NmeaPort& port)
-    : catalogue_(catalogue), sentences_(std::move(sentences)), port_(port) {}
+NmeaWriter::NmeaWriter(const fwif::Catalogue& catalogue, NmeaWriterDef def, NmeaPort& port, const faults::Boundaries& lines, Rng rng)
+    : catalogue_(catalogue), def_(std::move(def)), port_(port), lines_(lines), rng_(rng) {}
 
-void NmeaTap::observe(const Observation& o) {
-  for (const fwif::TimedFrame& f : o.to_firmware) {
+void NmeaWriter::afterStep(SimTime, const plant::Truth& truth, std::span<const plant::PlantEvent>) {
+  velocity_ = truth.chassis.velocity;
+}
+
+void NmeaWriter::frames(SimTime t, std::vector<fwif::CanFrame>& frames) {
+  std::erase_if(frames, [&](const fwif::CanFrame& f) {
     fwif::Group group{};
     fwif::GroupValues values;
-    if (catalogue_.decode(f.frame, group, values) != fwif::DecodeStatus::Ok) continue;
+    if (catalogue_.decode(f, group, values) != fwif::DecodeStatus::Ok) return false;
     if (group == fwif::Group::GnssStatus) status_ = fwif::views::GnssStatus::from(values);
-    if (group != fwif::Group::GnssFix) continue;
-    const NmeaFix fix = fixFrom(fwif::views::GnssFix::from(values), status_, f.at, o.truth.chassis.velocity);
-    for (const NmeaSentence s : sentences_) (port_.write(nmeaSentence(s, fix), kWriteTimeoutMs) ? written_ : dropped_) += 1;
+    else if (group == fwif::Group::GnssFix) write(t, fwif::views::GnssFix::from(values));
+    else return false;
+    return def_.only;
+  });
+}
+
+void NmeaWriter::write(SimTime t, const fwif::views::GnssFix& fix) {
+  // Drawn for every fix, also at zero noise: the stream's order never depends on the budget.
+  const Eigen::Vector2d noise{rng_.normal(), rng_.normal()};
+  const NmeaFix f = fixFrom(fix, status_, t, velocity_ + def_.velocity_noise * noise);
+  for (const NmeaSentence s : def_.sentences) {
+    sentence_ = nmeaSentence(s, f);
+    sent_ = sentence_;
+    lines_.serialLine(t, sent_);
+    damaged_ += sent_ != sentence_ ? 1 : 0;
+    (port_.write(sent_, kWriteTimeoutMs) ? written_ : dropped_) += 1;
   }
 }
 
