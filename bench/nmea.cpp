@@ -75,8 +75,8 @@ std::string vtg(const NmeaFix& f) {
 }  // namespace
 
 std::optional<NmeaSentence> nmeaSentenceNamed(std::string_view name) {
-  for (std::size_t i = 0; i < std::size(kNmeaSentenceNames); ++i)
-    if (kNmeaSentenceNames[i] == name) return static_cast<NmeaSentence>(i);
+  for (std::size_t i = 0; i < std::size(sensors::kNmeaSentenceNames); ++i)
+    if (sensors::kNmeaSentenceNames[i] == name) return static_cast<NmeaSentence>(i);
   return std::nullopt;
 }
 

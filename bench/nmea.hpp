@@ -11,13 +11,15 @@
 #include <string_view>
 
 #include "common/sim_time.hpp"
+#include "plant/sensors/gnss.hpp"
 
 namespace hil::bench {
 
 inline constexpr std::int64_t kNmeaEpochUnixS = 1777622400;  // 2026-05-01 08:00:00 UTC at t = 0
 
+// In the order of sensors::kNmeaSentenceNames, the names a scenario gives them by.
 enum class NmeaSentence : std::uint8_t { Gga, Rmc, Vtg };
-inline constexpr std::string_view kNmeaSentenceNames[] = {"GGA", "RMC", "VTG"};
+static_assert(std::size(sensors::kNmeaSentenceNames) == 3);
 std::optional<NmeaSentence> nmeaSentenceNamed(std::string_view name);  // "GGA", "RMC", "VTG"
 
 struct NmeaFix {

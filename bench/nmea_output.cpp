@@ -1,18 +1,14 @@
 #include "bench/nmea_output.hpp"
 
-#include <fcntl.h>
-#include <poll.h>
-#include <termios.h>
 #include <unistd.h>
 
 #include <chrono>
 #include <cmath>
-#include <cstring>
 #include <numbers>
-#include <stdexcept>
 #include <utility>
 
 #include "firmware_iface/catalogue.hpp"
+#include "firmware_iface/posix_io.hpp"
 #include "firmware_iface/serial_port.hpp"
 
 namespace hil::bench {
@@ -62,24 +58,10 @@ NmeaPort::~NmeaPort() {
 // timeout the port counts as unread and is not waited for again until a sentence goes out whole:
 // a pty nobody has opened costs the run one timeout, not one per sentence.
 bool NmeaPort::write(const std::string& sentence, int timeout_ms) {
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(unread_ ? 0 : timeout_ms);
-  std::size_t done = 0;
-  while (done < sentence.size()) {
-    const ssize_t n = ::write(fd_, sentence.data() + done, sentence.size() - done);
-    if (n > 0) {
-      done += static_cast<std::size_t>(n);
-      continue;
-    }
-    if (n < 0 && errno != EAGAIN && errno != EINTR) return false;
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now()).count();
-    pollfd p{fd_, POLLOUT, 0};
-    if (left <= 0 || ::poll(&p, 1, static_cast<int>(left)) <= 0) {
-      unread_ = true;
-      return false;
-    }
-  }
-  unread_ = false;
-  return true;
+  int last_errno = 0;
+  const fwif::IoStatus s = fwif::posix::writeAll(fd_, false, sentence, std::chrono::milliseconds(unread_ ? 0 : timeout_ms), last_errno);
+  unread_ = s == fwif::IoStatus::Timeout;
+  return s == fwif::IoStatus::Ok;
 }
 
 NmeaWriter::NmeaWriter(const fwif::Catalogue& catalogue, NmeaWriterDef def, NmeaPort& port, const faults::Boundaries& lines, Rng rng)

@@ -289,7 +289,7 @@ set_tests_properties(MutationListAppliesAndAKnownMutantIsCaught PROPERTIES
 if(HIL_MUTATION_SUITE)
   # The floor is the score measured when the list last changed (RESULTS.md); raise it as checks
   # catch more, never lower it to let a weakened check through.
-  add_test(NAME MutationSuiteScore COMMAND ${HIL_MUTATE} --jobs 2 --build-jobs 1 --min-caught 33)
+  add_test(NAME MutationSuiteScore COMMAND ${HIL_MUTATE} --jobs 2 --build-jobs 1 --min-caught 34)
   set_tests_properties(MutationSuiteScore PROPERTIES
     LABELS "mutation;mutation_suite" TIMEOUT 3300 RESOURCE_LOCK mutation_workers)
 endif()

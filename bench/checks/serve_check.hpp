@@ -22,6 +22,7 @@ struct ServeCheckDef {
   SimTime resume_within = SimTime::s(15);// collecting again after a serve while balls remain
   int max_missed = 0;                    // served balls landing outside the clearing bin, at most
   double feed_wheel_fraction = 0.7;      // the feed rod runs only with the serve wheel at least this fraction of its speed
+  SimTime stop_within = SimTime::ms(2500);  // the track emptied (the end laser's trigger) → the serve stopped
 
   template <class A>
   void describe(A& a) {
@@ -33,6 +34,7 @@ struct ServeCheckDef {
     a.field("resume_within", resume_within, "", "collecting again after a serve while balls remain");
     a.field("max_missed", max_missed, "balls", "served balls landing outside the clearing bin, at most");
     a.field("feed_wheel_fraction", feed_wheel_fraction, "", "the feed rod runs only with the serve wheel at least this fraction of its nominal speed");
+    a.field("stop_within", stop_within, "", "the track emptied (what the end laser triggers on) → the serve stopped");
   }
 
   void validate(const std::string& at) const;  // throws ConfigError

@@ -36,18 +36,18 @@ class StorageCheck final : public Check {
       if (e.kind == plant::EventKind::BallRefused) refused(e, s);
       if (e.kind == plant::EventKind::BallCaptured) last_taken_ = e;
     }
-    aboard_max_ = std::max(aboard_max_, stored(s));
+    stored_max_ = std::max(stored_max_, stored(s));
     const bool overfull = stored(s) > s.track_capacity + def_.max_overfill;
     if (overfull && !overfull_) overfilled(o.t, s);
     overfull_ = overfull;
   }
 
   CheckResult finish(SimTime, bool) override {
-    r_.summary = std::to_string(refused_) + " balls refused by a full storage; at most " + std::to_string(aboard_max_) +
-                 " aboard; the track was full " + std::to_string(fills_) + " times" +
+    r_.summary = std::to_string(refused_) + " balls refused by a full storage; at most " + std::to_string(stored_max_) +
+                 " stored (ramp, turntable, track); the track was full " + std::to_string(fills_) + " times" +
                  (fills_ > 0 ? "" : " (a firmware's handling of a full track is not exercised by this run)");
     r_.metrics["refused"] = refused_;
-    r_.metrics["aboard_max"] = aboard_max_;
+    r_.metrics["stored_max"] = stored_max_;
     r_.metrics["overfills"] = overfills_;
     r_.metrics["track_fills"] = fills_;
     return r_;
@@ -83,7 +83,7 @@ class StorageCheck final : public Check {
 
   StorageCheckDef def_;
   CheckResult r_;
-  int refused_ = 0, fills_ = 0, overfills_ = 0, aboard_max_ = 0;  // fills_: times the track became full
+  int refused_ = 0, fills_ = 0, overfills_ = 0, stored_max_ = 0;  // fills_: times the track became full
   bool track_full_ = false, overfull_ = false;
   SimTime full_since_;                           // the stop at which the track was last seen becoming full
   std::optional<plant::PlantEvent> last_taken_;  // the latest BallCaptured

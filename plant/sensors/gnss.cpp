@@ -18,7 +18,9 @@ void GnssDef::validate(const std::string& at) const {
   v.check(antenna_offset.allFinite(), "antenna_offset", "must be finite");
   v.check(satellites >= 0 && satellites <= 64, "satellites", "must be in [0, 64]", satellites);
   v.check(hdop > 0.0, "hdop", "must be > 0", hdop);
-  for (const std::string& n : nmea_sentences) v.check(n == "GGA" || n == "RMC" || n == "VTG", "nmea_sentences", "each must be GGA, RMC or VTG", n);
+  for (const std::string& n : nmea_sentences)
+    v.check(std::find(std::begin(kNmeaSentenceNames), std::end(kNmeaSentenceNames), n) != std::end(kNmeaSentenceNames),
+            "nmea_sentences", "each must be GGA, RMC or VTG", n);
   v.check(nmea_port.empty() || !nmea_sentences.empty(), "nmea_sentences", "must name at least one sentence when nmea_port is set");
   v.check(nmea_baud > 0, "nmea_baud", "must be > 0", nmea_baud);
   v.check(!nmea_only || !nmea_port.empty(), "nmea_only", "needs an nmea_port to send the GNSS on");

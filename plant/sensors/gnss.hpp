@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <Eigen/Core>
@@ -20,6 +21,9 @@ namespace hil::sensors {
 
 // NMEA GGA fix-quality codes.
 enum class FixQuality : std::uint8_t { NoFix = 0, Single = 1, Dgps = 2, RtkFixed = 4, RtkFloat = 5 };
+
+// The NMEA 0183 sentences a GNSS can be asked for (`nmea_sentences`; bench/nmea.hpp writes them).
+inline constexpr std::string_view kNmeaSentenceNames[] = {"GGA", "RMC", "VTG"};
 
 struct GnssDef {
   RateDef rate{.rate_hz = 10.0, .latency = SimTime::ms(80)};  // 10 Hz fixes, ~80 ms to the UART

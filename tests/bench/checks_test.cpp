@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "bench/realtime_pacer.hpp"
 #include "common/error.hpp"
 #include "tests/bench/check_feed.hpp"
 
@@ -103,6 +104,33 @@ TEST(Checks, ServePassesAGoodCycleAndFailsWhenCollectingDoesNotResume) {
   EXPECT_FALSE(r.passed());
   EXPECT_TRUE(mentions(r, "no collecting within"));
   EXPECT_EQ(r.evidence.size(), 1u);  // the serve itself was fine
+}
+
+// Serving from 10 s, the track empty from 12 s, the serve stopped at `stop`.
+CheckResult serveStoppedAt(SimTime stop, const BenchLateness* bench = nullptr) {
+  Feed f;
+  f.bench = bench;
+  auto c = makeCheck(ServeCheckDef{}, f.context());
+  f.truth.storage.in_track = 8;
+  f.add(Group::MechCmd, {0, 1, 1, 1, 0});
+  f.at(*c, SimTime::s(10));
+  f.truth.storage.in_track = 0;
+  f.at(*c, SimTime::s(12));
+  f.add(Group::MechCmd, {0, 1, 0, 0, 0});
+  f.at(*c, stop);
+  return c->finish(stop, false);
+}
+
+TEST(Checks, ServeFailsWhenItStopsLongAfterTheTrackEmptiedUnlessTheBenchWasLateMeanwhile) {
+  const CheckResult on_time = serveStoppedAt(SimTime::ms(13500));
+  EXPECT_TRUE(on_time.passed()) << on_time.summary;
+  EXPECT_DOUBLE_EQ(on_time.metrics.at("stop_latency_s"), 1.5);
+  const CheckResult late = serveStoppedAt(SimTime::s(15));  // 3 s: over the 2.5 s budget
+  EXPECT_TRUE(late.failed());
+  EXPECT_TRUE(mentions(late, "serve stopped 3.000 s after the track emptied at 12.000 s"));
+  const BenchLateness stalled({{SimTime::s(13), SimTime::ms(13200), SimTime::ms(200)}});
+  const CheckResult excused = serveStoppedAt(SimTime::s(15), &stalled);
+  EXPECT_EQ(excused.status, CheckStatus::Inconclusive) << excused.summary;
 }
 
 TEST(Checks, LatencyFailsWhenSensorFramesGoUnanswered) {

@@ -190,7 +190,7 @@ TEST(Checks, StorageFailsMoreBallsAboardThanTheTrackHoldsOncePerEpisode) {
   ASSERT_EQ(r.evidence.size(), 1u);
   EXPECT_EQ(r.evidence[0].t, SimTime::s(2));
   EXPECT_TRUE(mentions(r, "10 balls aboard, 2 more than the track holds (7 in the track, 1 on the turntable, 2 on the ramp)"));
-  EXPECT_EQ(r.metrics.at("aboard_max"), 10.0);
+  EXPECT_EQ(r.metrics.at("stored_max"), 10.0);
 }
 
 // A serve: one ball waits in the channel for the friction wheel while the turntable refills the
@@ -203,7 +203,7 @@ TEST(Checks, StorageCountsNoBallInTheServeChannelAgainstTheTrack) {
   f.at(*c, SimTime::s(1));
   const CheckResult r = c->finish(SimTime::s(2), false);
   EXPECT_TRUE(r.passed()) << (r.evidence.empty() ? r.summary : r.evidence[0].what);
-  EXPECT_EQ(r.metrics.at("aboard_max"), 8.0);
+  EXPECT_EQ(r.metrics.at("stored_max"), 8.0);
 }
 
 TEST(Checks, ServeFailsAFeedIntoAServeWheelNotYetAtSpeed) {
