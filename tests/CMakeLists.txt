@@ -161,8 +161,8 @@ hil_external_test(PythonCanSlcanExchangesFramesBothWays
   ${HIL_EXT}/check_python_can_slcan.sh $<TARGET_FILE:hil_link_echo>)
 hil_external_test(Pynmea2ParsesTheGnssNmeaTheBenchWritesOnASerialPort
   ${HIL_EXT}/check_nmea_pynmea2.sh $<TARGET_FILE:hilbench> ${PROJECT_SOURCE_DIR})
-hil_external_test(Pynmea2RejectsExactlyTheSentencesAGnssGarbageFaultDamaged
-  ${HIL_EXT}/check_nmea_pynmea2.sh $<TARGET_FILE:hilbench> ${PROJECT_SOURCE_DIR} garbage)
+hil_external_test(Pynmea2SeesTheGnssGarbageFixLossAndDropoutInTheNmea
+  ${HIL_EXT}/check_nmea_pynmea2.sh $<TARGET_FILE:hilbench> ${PROJECT_SOURCE_DIR} faults)
 hil_external_test(GpsdReportsEveryGnssFixTheBenchWritesAsNmea
   ${HIL_EXT}/check_nmea_gpsd.sh $<TARGET_FILE:hilbench> ${PROJECT_SOURCE_DIR})
 
