@@ -6,6 +6,8 @@
 
 
 #include "bench/run_report.hpp"
+#include "common/error.hpp"
+#include "common/text_file.hpp"
 #include "bench/trajectory_picture.hpp"
 
 namespace hil::bench {
@@ -13,9 +15,7 @@ namespace {
 
 
 void writeFile(const std::filesystem::path& p, const std::string& text) {
-  std::ofstream out(p, std::ios::binary);
-  out << text;
-  if (!out.flush()) throw std::runtime_error(p.string() + ": cannot write");
+  if (const std::string why = writeTextFile(p, text); !why.empty()) throw ConfigError(p.string(), why);
 }
 
 

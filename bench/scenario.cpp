@@ -93,6 +93,8 @@ void Scenario::validate() const {
   const std::string& link = firmware.link;
   if (firmware.kind == FirmwareSpec::Kind::Board)
     v.check(link.find("://") != std::string::npos, "link", "a board is on a link URL: socketcan://can0, slcan:///dev/ttyACM0, cobs:///dev/ttyUSB0");
+  else if (firmware.kind == FirmwareSpec::Kind::Reference)
+    v.check(link.empty(), "link", "the in-process reference firmware has no link; a link goes with exec:, qemu: or board");
   else if (firmware.kind == FirmwareSpec::Kind::Qemu)
     v.check(link.empty() || link == "cobs" || link == "slcan", "link", "a qemu firmware's USART speaks cobs (the default) or slcan");
   else

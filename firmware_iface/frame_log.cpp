@@ -56,7 +56,8 @@ static bool parseLine(std::string_view t, LoggedFrame& out) {
   long long sec = 0, usec = 0;
   const auto r1 = std::from_chars(t.data() + 1, t.data() + dot, sec);
   const auto r2 = std::from_chars(t.data() + dot + 1, t.data() + close, usec);
-  if (r1.ptr != t.data() + dot || r2.ptr != t.data() + close || sec < 0) return false;
+  constexpr long long kMaxSeconds = 9'000'000'000'000LL;  // µs since the epoch must fit 64 bits
+  if (r1.ptr != t.data() + dot || r2.ptr != t.data() + close || sec < 0 || sec > kMaxSeconds) return false;
   std::string_view rest = t.substr(close + 1);
   if (rest.empty() || rest[0] != ' ') return false;
   rest.remove_prefix(1);

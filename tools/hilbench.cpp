@@ -9,7 +9,7 @@
 //   hilbench report DB [--html DIR] [--junit FILE]
 //   hilbench compare A.db B.db       exit 1 when B regresses against A
 // Exit status: 0 pass, 1 a check failed (the firmware hanging or crashing included), 2 bad input
-// or usage, 3 an internal or infrastructure error.
+// or usage, 3 an internal or infrastructure error, 4 inconclusive (real time: the bench was late).
 
 #include <algorithm>
 #include <unistd.h>
@@ -37,6 +37,7 @@
 #include "bench/scenario.hpp"
 #include "common/yaml_archive.hpp"
 #include "common/error.hpp"
+#include "common/text_file.hpp"
 
 namespace {
 
@@ -64,6 +65,11 @@ struct CampaignArgs {
   int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   bool quiet = false;
 };
+
+// Writes a whole file or throws ConfigError naming it (exit status 2).
+void writeOrThrow(const std::filesystem::path& path, const std::string& text) {
+  if (const std::string why = hil::writeTextFile(path, text); !why.empty()) throw hil::ConfigError(path.string(), why);
+}
 
 void catchSignals() {
   struct sigaction sa {};
@@ -94,7 +100,7 @@ int campaign(const CampaignArgs& a) {
   const CampaignProgress p = runCampaign(spec, opt);
   const CampaignDb db(opt.db);
   const std::vector<RunRecord> runs = db.all();
-  std::ofstream(opt.out / "junit.xml") << campaignJunit(spec.name, runs);
+  writeOrThrow(opt.out / "junit.xml", campaignJunit(spec.name, runs));
   if (!a.quiet) {
     std::printf("%s: %d runs in shard %d/%d, %d already done, %d run now%s\n%s", spec.name.c_str(), p.total, opt.shard_k, opt.shard_n,
                 p.skipped, p.ran, p.interrupted ? " (interrupted: run again to finish)" : "", campaignSummary(runs).c_str());
@@ -129,7 +135,7 @@ int report(const std::string& file, const std::string& html, const std::string& 
     writeCampaignHtml(name, runs, html);
     std::printf("wrote %s/index.html\n", html.c_str());
   }
-  if (!junit.empty()) std::ofstream(junit) << campaignJunit(name, runs);
+  if (!junit.empty()) writeOrThrow(junit, campaignJunit(name, runs));
   return 0;
 }
 
@@ -139,6 +145,9 @@ int compare(const std::string& a, const std::string& b) {
   const CampaignDb da(a), dbb(b);
   const std::string t = da.meta("tolerance");
   const Comparison c = compareCampaigns(da.all(), dbb.all(), t.empty() ? 0.10 : std::stod(t));
+  if (c.compared == 0)  // a regression gate that compared nothing must not pass
+    throw hil::ConfigError("compare", "no run of " + b + " is in " + a + " (" + std::to_string(c.only_in_a) + " runs only in " + a +
+                                          ", " + std::to_string(c.only_in_b) + " only in " + b + "): nothing to compare");
   std::printf("%d runs compared (%d only in %s, %d only in %s): %zu regressions, %zu improvements\n", c.compared, c.only_in_a,
               a.c_str(), c.only_in_b, b.c_str(), c.regressions.size(), c.improvements.size());
   for (const std::string& r : c.regressions) std::printf("  worse  %s\n", r.c_str());
@@ -228,7 +237,9 @@ int main(int argc, char** argv) {
   CLI::App* r = app.add_subcommand("run", "run a scenario against a firmware and check it");
   r->add_option("scenario", a.scenario, "scenario file (YAML)")->required()->check(CLI::ExistingFile);
   r->add_option("--out", a.out, "directory for the reports (default out/NAME)");
-  r->add_option("--seed", a.seed, "override the scenario's seed")->each([&](const std::string&) { a.seed_given = true; });
+  r->add_option("--seed", a.seed, "override the scenario's seed")
+      ->check(CLI::NonNegativeNumber)
+      ->each([&](const std::string&) { a.seed_given = true; });
   r->add_option("--firmware", a.firmware, "reference, or exec:'PROGRAM ARGS' ({link} becomes the link URL)");
   r->add_option("--link", a.link, "exec firmware: unix (default) or socketcan://IFACE; qemu: cobs (default) or slcan");
   r->add_option("--duration", a.duration, "override the simulated duration, e.g. '60 s'");
@@ -267,7 +278,11 @@ int main(int argc, char** argv) {
   c->add_option("--out", ck.out, "write report.json, junit.xml and trajectory.png here");
   c->add_flag("-q,--quiet", ck.quiet, "no table; the exit status says it");
   c->add_flag("--json", ck.json, "print report.json to stdout");
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {  // --help and --version exit 0; every usage error exits 2
+    return app.exit(e) == 0 ? 0 : 2;
+  }
   try {
     if (c->parsed()) return check(ck);
     if (cp->parsed()) return campaign(ca);

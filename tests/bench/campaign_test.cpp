@@ -72,6 +72,12 @@ TEST(CampaignRun, RecordsEveryRunWithItsOutcomeAgainstTheGoldenRun) {
     worse.classifyAll(0.10);
   }
   EXPECT_EQ(hilbench({"compare", (d / "campaign.db").string(), (e / "campaign.db").string()}), 1);
+  // Against a database with no run in common (here: none at all) the gate refuses, not passes.
+  const auto empty = fresh("empty");
+  { CampaignDb none(empty / "campaign.db"); }
+  EXPECT_EQ(hilbench({"compare", (d / "campaign.db").string(), (empty / "campaign.db").string()}), 2);
+  // A report that cannot be written is an error, not a silent exit 0.
+  EXPECT_EQ(hilbench({"report", (d / "campaign.db").string(), "--junit", (empty / "no_such_dir" / "junit.xml").string()}), 2);
   const auto html = fresh("html");
   ASSERT_EQ(hilbench({"report", (d / "campaign.db").string(), "--html", html.string()}), 0);
   EXPECT_TRUE(std::filesystem::file_size(html / "index.html") > 500);

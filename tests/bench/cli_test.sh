@@ -48,5 +48,13 @@ printf 'plant:\n  chassis: {mass: heavy}\n' > "$out/bad2.yaml"
 msg=$("$hilbench" run "$out/bad2.yaml" 2>&1); rc=$?
 [ $rc -eq 2 ] || fail "wrong type: exit $rc, expected 2"
 echo "$msg" | grep -q "bad2.yaml:2:19: plant.chassis.mass" || fail "wrong type message: $msg"
-"$hilbench" run 2>/dev/null; [ $? -ne 0 ] || fail "no scenario accepted"
+"$hilbench" run 2>/dev/null; rc=$?; [ $rc -eq 2 ] || fail "no scenario: exit $rc, expected 2"
+"$hilbench" run "$src/bench/scenarios/smoke.yaml" --no-such-option 2>/dev/null; rc=$?
+[ $rc -eq 2 ] || fail "an unknown option: exit $rc, expected 2"
+"$hilbench" run "$src/bench/scenarios/smoke.yaml" --seed -1 2>/dev/null; rc=$?
+[ $rc -eq 2 ] || fail "--seed -1: exit $rc, expected 2"
+"$hilbench" --help > /dev/null; rc=$?; [ $rc -eq 0 ] || fail "--help: exit $rc, expected 0"
+msg=$("$hilbench" run "$src/bench/scenarios/smoke.yaml" --link bogus://x 2>&1); rc=$?
+[ $rc -eq 2 ] || fail "--link with the in-process firmware: exit $rc, expected 2"
+echo "$msg" | grep -q "link: the in-process reference firmware has no link" || fail "--link message: $msg"
 echo "hilbench CLI: exit statuses, reports and messages as documented"

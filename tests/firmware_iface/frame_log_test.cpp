@@ -78,7 +78,8 @@ TEST(FrameLog, ReadingAMalformedLogNamesTheLine) {
   } catch (const ConfigError& e) {
     EXPECT_EQ(e.key(), (dir / "bad.log").string() + ":2");
   }
-  for (const char* line : {"(1.5) b2f 080#12", "(1.000500) b2f 080#12 extra", "(1.000500)b2f 080#12", "1.000500 b2f 080#12"}) {
+  for (const char* line : {"(1.5) b2f 080#12", "(1.000500) b2f 080#12 extra", "(1.000500)b2f 080#12", "1.000500 b2f 080#12",
+                           "(99999999999999999.000000) can0 080#12", "(9223372036854.775807) can0 080#12"}) {  // µs overflow
     {
       std::ofstream out(dir / "bad.log");
       out << line << "\n";
