@@ -26,6 +26,8 @@ void StereoCameraDef::validate(const std::string& at) const {
   v.check(max_range > 0.0, "max_range", "must be > 0", max_range);
   v.check(pixel_noise >= 0.0, "pixel_noise", "must be >= 0", pixel_noise);
   v.check(clutter_rate >= 0.0 && clutter_rate <= 16.0, "clutter_rate", "must be in [0, 16] per frame", clutter_rate);
+  v.check(glint_rate >= 0.0 && glint_rate <= 16.0, "glint_rate", "must be in [0, 16] per frame", glint_rate);
+  v.check(glint_frames >= 1 && glint_frames <= 1000, "glint_frames", "must be in [1, 1000]", glint_frames);
   v.check(miss_near >= 0.0 && miss_near <= 1.0, "miss_near", "must be in [0, 1]", miss_near);
   v.check(miss_far >= 0.0 && miss_far <= 1.0, "miss_far", "must be in [0, 1]", miss_far);
   v.check(ghost_rate >= 0.0 && ghost_rate <= 100.0, "ghost_rate", "must be in [0, 100]", ghost_rate);
@@ -175,25 +177,47 @@ bool StereoCamera::inImage(const Eigen::Vector2d& px) const {
 // Clutter (a scrap of paper, a bottle cap) looks like a ball lying on the floor: unlike a ghost it
 // is consistent in both images, so a ground-plane gate passes it, and only its never recurring at
 // one place tells it from a ball. Drawn only when clutter_rate > 0, so other runs keep their noise.
+bool StereoCamera::floorBlob(const Eigen::Vector2d& body, double confidence, CameraDetection& out) const {
+  const Eigen::Vector3d b{body.x(), body.y(), ball_radius_};
+  const Eigen::Vector3d l = toCamera(b, true), r = toCamera(b, false);
+  if (l.z() < 0.05 || l.norm() > def_.max_range) return false;
+  const Eigen::Vector2d pl = project(l), pr = project(r);
+  if (!inImage(pl) || !inImage(pr)) return false;
+  out = CameraDetection{};
+  out.u_left = pl.x();
+  out.v_left = pl.y();
+  out.u_right = pr.x();
+  out.v_right = pr.y();
+  out.radius_px = def_.intrinsics.fx * ball_radius_ / l.norm();
+  out.confidence = confidence;
+  return true;
+}
+
 void StereoCamera::addClutter(Rng& rng, std::vector<CameraDetection>& out) const {
   if (def_.clutter_rate <= 0.0) return;
-  const CameraIntrinsics& in = def_.intrinsics;
   for (double clock = rng.exponential(def_.clutter_rate); clock < 1.0; clock += rng.exponential(def_.clutter_rate)) {
     const double x = def_.mount.x() + rng.uniform(0.5, def_.max_range), y = rng.uniform(-1.0, 1.0) * x;
-    const Eigen::Vector3d body{x, y, ball_radius_};
-    const Eigen::Vector3d l = toCamera(body, true), r = toCamera(body, false);
-    if (l.z() < 0.05 || l.norm() > def_.max_range) continue;
-    const Eigen::Vector2d pl = project(l), pr = project(r);
-    if (!inImage(pl) || !inImage(pr)) continue;
     CameraDetection c;
-    c.u_left = pl.x();
-    c.v_left = pl.y();
-    c.u_right = pr.x();
-    c.v_right = pr.y();
-    c.radius_px = in.fx * ball_radius_ / l.norm();
-    c.confidence = rng.uniform(0.3, 0.8);
+    if (!floorBlob({x, y}, 0.0, c)) continue;
+    c.confidence = rng.uniform(0.3, 0.8);  // drawn for a blob in view only
     out.push_back(c);
   }
+}
+
+// New glints start at a random floor point in view; each is seen at its world place for
+// glint_frames frames (as long as it stays in view), then never again.
+void StereoCamera::addGlints(const Pose2& pose, Rng& rng, std::vector<CameraDetection>& out) {
+  if (def_.glint_rate <= 0.0) return;  // no draws: a camera without glints keeps its stream
+  for (double clock = rng.exponential(def_.glint_rate); clock < 1.0; clock += rng.exponential(def_.glint_rate)) {
+    const double x = def_.mount.x() + rng.uniform(0.5, def_.max_range), y = rng.uniform(-1.0, 1.0) * x;
+    glints_.push_back({pose.toWorld({x, y}), def_.glint_frames, rng.uniform(0.3, 0.8)});
+  }
+  for (Glint& g : glints_) {
+    CameraDetection c;
+    if (floorBlob(pose.toBody(g.at), g.confidence, c)) out.push_back(c);
+    --g.frames_left;
+  }
+  std::erase_if(glints_, [](const Glint& g) { return g.frames_left <= 0; });
 }
 
 CameraFrame StereoCamera::sample(const plant::Truth& truth, SimTime t, Rng& rng) {
@@ -222,6 +246,7 @@ CameraFrame StereoCamera::sample(const plant::Truth& truth, SimTime t, Rng& rng)
   }
   addGhosts(rng, frame.detections);
   addClutter(rng, frame.detections);
+  addGlints(truth.chassis.pose, rng, frame.detections);
   std::stable_sort(frame.detections.begin(), frame.detections.end(),
                    [](const CameraDetection& a, const CameraDetection& b) { return a.confidence > b.confidence; });
   if (frame.detections.size() > static_cast<std::size_t>(def_.max_detections))

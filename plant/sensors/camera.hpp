@@ -4,7 +4,8 @@
 // downward pitch. Each frame lists the balls seen in both images — inside the field of view,
 // in range, not hidden behind another ball or the robot's own body — as pixel centres in both
 // images, apparent radius and confidence, with pixel noise, misses that grow with distance,
-// ghost detections and a cap on detections per frame.
+// ghost detections, floor clutter, glints (a reflection on the floor that looks like a ball from
+// a few frames' worth of viewpoints) and a cap on detections per frame.
 
 #include <array>
 #include <cstdint>
@@ -48,6 +49,8 @@ struct StereoCameraDef {
   double miss_far = 0.5;              // ... at max_range (quadratic in between)
   double ghost_rate = 0.05;           // false detections per frame (Poisson mean)
   double clutter_rate = 0.0;          // ball-like floor clutter per frame (Poisson mean), never twice at one place
+  double glint_rate = 0.0;            // new glints per frame (Poisson mean): a ball-like reflection at one floor point
+  int glint_frames = 2;               // consecutive frames each glint is seen in, at its place
   int max_detections = 16;            // the detector reports the most confident ones
   double body_height = 0.20;          // m, the robot's body (its footprint up to here) hides what is behind it
 
@@ -62,6 +65,9 @@ struct StereoCameraDef {
     a.field("ghost_rate", ghost_rate, "1/frame", "false detections per frame (Poisson mean)");
     a.field("clutter_rate", clutter_rate, "1/frame",
             "ball-like floor clutter per frame (Poisson mean): consistent in both images, never twice at one place");
+    a.field("glint_rate", glint_rate, "1/frame",
+            "new glints per frame (Poisson mean): a reflection at one floor point, seen like a ball for glint_frames frames");
+    a.field("glint_frames", glint_frames, "", "consecutive frames each glint is seen in, at its place on the floor");
     a.field("max_detections", max_detections, "", "per frame, the most confident ones");
   }
 
@@ -109,12 +115,22 @@ class StereoCamera {
   void projectAll(const std::vector<Candidate>& c, bool left, std::vector<Eigen::Vector2d>& px) const;
   void addGhosts(Rng& rng, std::vector<CameraDetection>& out) const;
   void addClutter(Rng& rng, std::vector<CameraDetection>& out) const;
+  void addGlints(const Pose2& pose, Rng& rng, std::vector<CameraDetection>& out);
+  // A ball-like blob on the floor at a body-frame point (x forward, y left), as both images
+  // show it; false when it is out of range or out of either image.
+  bool floorBlob(const Eigen::Vector2d& body, double confidence, CameraDetection& out) const;
   bool inImage(const Eigen::Vector2d& px) const;
 
   StereoCameraDef def_;
   plant::ChassisDef chassis_;
   double ball_radius_;
   std::uint32_t seq_ = 0;
+  struct Glint {
+    Eigen::Vector2d at;  // m, world frame
+    int frames_left;
+    double confidence;
+  };
+  std::vector<Glint> glints_;  // those still to be seen
 };
 
 }  // namespace hil::sensors

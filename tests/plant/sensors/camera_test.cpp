@@ -1,5 +1,6 @@
 #include "plant/sensors/camera.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -233,6 +234,60 @@ TEST(StereoCamera, ClutterIsConsistentWithTheFloorInBothImagesAndNamesNoBall) {
       EXPECT_NEAR(d.v_left, def.intrinsics.cy + def.intrinsics.fy * drop / depth, 1e-6);
     }
   EXPECT_GT(n, 1000);  // about 2 per frame, less those off the image
+}
+
+// The detection's world point: its depth from the disparity, its bearing from the column, for a
+// level camera on a robot at `pose` (distortion off).
+Eigen::Vector2d worldOf(const StereoCameraDef& def, const CameraDetection& d, const Pose2& pose) {
+  const double depth = def.intrinsics.fx * def.baseline / (d.u_left - d.u_right);
+  const double lateral = -((d.u_left + d.u_right) / 2 - def.intrinsics.cx) * depth / def.intrinsics.fx;
+  return pose.toWorld(def.mount + Eigen::Vector2d{depth, lateral});
+}
+
+TEST(StereoCamera, AGlintIsSeenAtOneFloorPointForItsFramesWhileTheRobotMovesThenNeverAgain) {
+  StereoCameraDef def = exactCamera();
+  def.pitch = 0.0;
+  def.glint_rate = 0.02;
+  def.glint_frames = 3;
+  StereoCamera cam(def, plant::ChassisDef{}, kR);
+  Rng rng(4);
+  plant::Truth truth = truthWith({});
+  std::vector<std::vector<Eigen::Vector2d>> seen;  // per frame, the world points
+  for (int i = 0; i < 3000; ++i) {
+    truth.chassis.pose = {{0.01 * i, 0.0}, 0.001 * i};  // driving and turning: the image moves
+    seen.emplace_back();
+    for (const CameraDetection& d : cam.sample(truth, SimTime::zero(), rng).detections) {
+      EXPECT_EQ(d.truth_id, plant::kNoBall);
+      seen.back().push_back(worldOf(def, d, truth.chassis.pose));
+    }
+  }
+  // Each glint: the same world point (to the camera's sub-millimetre rounding) in at most 3
+  // consecutive frames, and not in the frame after them.
+  int glints = 0, repeats = 0;
+  for (std::size_t f = 0; f + 1 < seen.size(); ++f)
+    for (const Eigen::Vector2d& p : seen[f]) {
+      const bool before = f > 0 && std::any_of(seen[f - 1].begin(), seen[f - 1].end(), [&](auto& q) { return (q - p).norm() < 1e-6; });
+      if (before) continue;  // counted at its first frame
+      ++glints;
+      std::size_t run = 1;
+      while (f + run < seen.size() &&
+             std::any_of(seen[f + run].begin(), seen[f + run].end(), [&](auto& q) { return (q - p).norm() < 1e-6; }))
+        ++run;
+      EXPECT_LE(run, 3u);
+      repeats += run >= 2 ? 1 : 0;
+    }
+  EXPECT_GT(glints, 30);          // about 0.02 x 3000 = 60, less those born out of the image
+  EXPECT_GT(repeats, glints / 2);  // most are seen again at their place
+  // Without glints the camera's random stream is the one it always had.
+  StereoCameraDef plain = exactCamera();
+  plain.ghost_rate = 0.5;
+  StereoCameraDef with = plain;
+  with.glint_rate = 0.0;
+  Rng a(7), b(7);
+  StereoCamera ca(plain, plant::ChassisDef{}, kR), cb(with, plant::ChassisDef{}, kR);
+  EXPECT_EQ(ca.sample(truthWith({{1.0, 0.0}}), SimTime::zero(), a).detections.size(),
+            cb.sample(truthWith({{1.0, 0.0}}), SimTime::zero(), b).detections.size());
+  EXPECT_EQ(a.next(), b.next());
 }
 
 TEST(StereoCamera, ReportsAtMostItsCapMostConfidentFirst) {
