@@ -21,7 +21,7 @@ namespace {
 
 // The verdict of a run that did not reach its end as planned; Pass when it did.
 Verdict loopVerdict(LoopEnd end, bool interrupted, const Scenario& s, SimTime reached, const fwif::Transport& link,
-                    std::string& reason) {
+                    const fwif::LockstepBench& lockstep, std::string& reason) {
   switch (end) {
     case LoopEnd::FirmwareHang:
       reason = s.loop.timing == Timing::Realtime
@@ -29,6 +29,9 @@ Verdict loopVerdict(LoopEnd end, bool interrupted, const Scenario& s, SimTime re
                    : "the firmware stopped answering: no STEP_DONE within " + std::to_string(s.loop.lockstep.step_timeout.count()) +
                          " ms after SYNC";
       reason += "; last time reached " + formatSeconds(reached);
+      if (lockstep.staleStepDones() > 0)  // it did answer, for other times
+        reason += "; it sent " + std::to_string(lockstep.staleStepDones()) + " STEP_DONE for other times, the last for " +
+                  std::to_string(lockstep.lastStaleTime()) + " us";
       return Verdict::Hang;
     case LoopEnd::FirmwareGone: reason = "the firmware went away (link closed) after " + formatSeconds(reached); return Verdict::Crash;
     case LoopEnd::LinkError: reason = "the link failed (errno " + std::to_string(link.stats().last_errno) + ")"; return Verdict::Error;
@@ -165,7 +168,7 @@ RunResult runScenario(const Scenario& s, const RunOptions& opt) {
   r.link = firmware.link().url();
   r.link_stats = firmware.link().stats();
   const bool interrupted = interrupt.endsRun() && !standby.endsRun();
-  r.verdict = loopVerdict(end, interrupted, s, r.reached, firmware.link(), r.reason);
+  r.verdict = loopVerdict(end, interrupted, s, r.reached, firmware.link(), loop.lockstep(), r.reason);
   if (end == LoopEnd::FirmwareGone || end == LoopEnd::FirmwareHang)
     if (const std::string note = firmware.exitNote(); !note.empty()) r.reason += "; " + note;
   const bool failed_firmware = end != LoopEnd::Reached && end != LoopEnd::Ended;

@@ -94,6 +94,12 @@ void Parser::validate() {
     }
     m.signals = std::move(kept);
     validateMultiplexing(m);
+    // 0 is CANdb++'s "not cyclic" (the usual default); below 0 is no period at all.
+    if (auto it = m.attributes.find("GenMsgCycleTime"); it != m.attributes.end())
+      if (const auto* ms = std::get_if<std::int64_t>(&it->second); ms != nullptr && *ms < 0) {
+        tolerate(m.line, 1, "cycle-time-negative", "message " + m.name + " has GenMsgCycleTime " + std::to_string(*ms) + " ms");
+        m.attributes.erase(it);
+      }
   }
 }
 

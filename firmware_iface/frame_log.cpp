@@ -1,6 +1,7 @@
 #include "firmware_iface/frame_log.hpp"
 
 #include <charconv>
+#include <cstdio>
 #include <fstream>
 #include <stdexcept>
 
@@ -11,38 +12,60 @@ namespace hil::fwif {
 
 std::string_view channelName(Direction d) { return d == Direction::ToFirmware ? "b2f" : "f2b"; }
 
-static std::FILE* create(const std::filesystem::path& p) {
-  std::FILE* f = std::fopen(p.c_str(), "w");
-  if (f == nullptr) throw std::runtime_error(p.string() + ": cannot create");
-  std::setvbuf(f, nullptr, _IOFBF, 1 << 16);
-  return f;
-}
+// A text file written in whole lines: lines gather in memory and go out 64 KiB at a time, each
+// write ending at a line's end.
+class FrameLog::LineFile {
+ public:
+  explicit LineFile(const std::filesystem::path& p) : f_(std::fopen(p.c_str(), "w")) {
+    if (f_ == nullptr) throw std::runtime_error(p.string() + ": cannot create");
+    std::setvbuf(f_, nullptr, _IONBF, 0);  // the lines below are the buffer
+  }
+  ~LineFile() {
+    flush();
+    std::fclose(f_);
+  }
+  LineFile(const LineFile&) = delete;
+  LineFile& operator=(const LineFile&) = delete;
 
-FrameLog::FrameLog(const Paths& paths) : sim_(create(paths.candump)) {
-  if (!paths.wall_candump.empty()) wall_.reset(create(paths.wall_candump));
+  void line(std::int64_t us, std::string_view channel, const std::string& frame) {
+    const std::int64_t sec = us / 1'000'000, frac = us % 1'000'000;
+    char stamp[48];
+    const int n = std::snprintf(stamp, sizeof stamp, "(%lld.%06lld) ", static_cast<long long>(sec), static_cast<long long>(frac));
+    pending_.append(stamp, static_cast<std::size_t>(n)).append(channel).append(" ").append(frame).append("\n");
+    if (pending_.size() >= kChunk) flush();
+  }
+  bool flush() {
+    if (!pending_.empty()) ok_ = std::fwrite(pending_.data(), 1, pending_.size(), f_) == pending_.size() && ok_;
+    pending_.clear();
+    return ok_ && std::ferror(f_) == 0;
+  }
+
+ private:
+  static constexpr std::size_t kChunk = 1 << 16;
+  std::FILE* f_;
+  std::string pending_;
+  bool ok_ = true;
+};
+
+FrameLog::FrameLog(const Paths& paths) : sim_(std::make_unique<LineFile>(paths.candump)) {
+  if (!paths.wall_candump.empty()) wall_ = std::make_unique<LineFile>(paths.wall_candump);
   if (!paths.pcapng.empty())
     pcap_ = std::make_unique<PcapngWriter>(paths.pcapng, std::vector<std::string>{"b2f", "f2b"});
 }
 
 FrameLog::~FrameLog() = default;
 
-static void line(std::FILE* f, std::int64_t us, std::string_view channel, const std::string& frame) {
-  const std::int64_t sec = us / 1'000'000, frac = us % 1'000'000;
-  std::fprintf(f, "(%lld.%06lld) %.*s %s\n", static_cast<long long>(sec), static_cast<long long>(frac),
-               static_cast<int>(channel.size()), channel.data(), frame.c_str());
-}
-
 void FrameLog::write(SimTime sim, std::int64_t wall_ns, Direction dir, const CanFrame& frame) {
   const std::string text = toCandump(frame);
-  line(sim_.get(), sim.count(), channelName(dir), text);
-  if (wall_) line(wall_.get(), wall_ns / 1000, channelName(dir), text);
+  sim_->line(sim.count(), channelName(dir), text);
+  if (wall_) wall_->line(wall_ns / 1000, channelName(dir), text);
   if (pcap_) pcap_->write(dir == Direction::ToFirmware ? 0 : 1, static_cast<std::uint64_t>(sim.count()), frame);
   ++frames_;
 }
 
 bool FrameLog::flush() {
-  bool ok = std::fflush(sim_.get()) == 0 && std::ferror(sim_.get()) == 0;
-  if (wall_) ok = std::fflush(wall_.get()) == 0 && std::ferror(wall_.get()) == 0 && ok;
+  bool ok = sim_->flush();
+  if (wall_) ok = wall_->flush() && ok;
   if (pcap_) ok = pcap_->flush() && ok;
   return ok;
 }
@@ -82,8 +105,11 @@ std::vector<LoggedFrame> readCandumpLog(const std::filesystem::path& path) {
     if (text.empty()) continue;
     LoggedFrame lf;
     lf.line = n;
-    if (!parseLine(text, lf))
+    const bool cut = in.eof();  // no newline after it: the writer was killed mid-line
+    if (!parseLine(text, lf)) {
+      if (cut) break;
       throw ConfigError(path.string() + ":" + std::to_string(n), "expected '(sec.usec) CHANNEL ID#DATA', got '" + text + "'");
+    }
     out.push_back(std::move(lf));
   }
   return out;

@@ -3,6 +3,9 @@
 // "(sec.usec) CHANNEL ID#DATA" stamped with simulated time (channel b2f: bench → firmware,
 // f2b: firmware → bench), the same lines stamped with wall time in a second file, and
 // optionally pcapng with LINKTYPE_CAN_SOCKETCAN (one interface per direction) for Wireshark.
+// The candump files are written in whole lines (64 KiB of them at a time), so a run killed
+// mid-way leaves a log that reads to its last complete line; the reader skips a last line cut
+// short without its newline.
 
 #include <cstdint>
 #include <cstdio>
@@ -41,10 +44,8 @@ class FrameLog {
   std::uint64_t frames() const { return frames_; }
 
  private:
-  struct FileCloser {
-    void operator()(std::FILE* f) const { std::fclose(f); }
-  };
-  std::unique_ptr<std::FILE, FileCloser> sim_, wall_;
+  class LineFile;
+  std::unique_ptr<LineFile> sim_, wall_;
   std::unique_ptr<PcapngWriter> pcap_;
   std::uint64_t frames_ = 0;
 };
@@ -56,7 +57,8 @@ struct LoggedFrame {
   int line = 0;
 };
 
-// Reads a candump log; throws ConfigError "file:line: reason" on a malformed line.
+// Reads a candump log; throws ConfigError "file:line: reason" on a malformed line (a last line
+// without its newline that does not parse is a write cut short, skipped).
 std::vector<LoggedFrame> readCandumpLog(const std::filesystem::path& path);
 
 }  // namespace hil::fwif

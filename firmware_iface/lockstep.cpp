@@ -149,7 +149,8 @@ StepOutcome LockstepBench::finish() {
     if (decoded && g == Group::StepDone) {
       const auto echoed = static_cast<std::uint64_t>(std::llround(v[0]));
       if (echoed != (static_cast<std::uint64_t>(t.count()) & time_mask_)) {
-        ++stale_;  // an answer to an earlier SYNC, after a timeout
+        ++stale_;  // an answer to an earlier SYNC, after a timeout (or a firmware that answers the wrong time)
+        last_stale_us_ = echoed;
         continue;
       }
       const auto wake = static_cast<std::uint32_t>(std::llround(v[1]));

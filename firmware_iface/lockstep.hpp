@@ -77,6 +77,7 @@ class LockstepBench {
 
   SimTime lastReached() const { return reached_; }  // the last t the firmware confirmed
   std::uint64_t staleStepDones() const { return stale_; }  // STEP_DONEs for another time, ignored
+  std::uint64_t lastStaleTime() const { return last_stale_us_; }  // µs (the catalogue's width) the last of them named
   std::uint64_t exchanges() const { return exchanges_; }
   // Whether the next stop's inputs go latched (forced, or declared and TIME_MARK bound).
   bool latched() const;
@@ -103,6 +104,7 @@ class LockstepBench {
   bool begun_ = false;
   SimTime reached_ = SimTime::min();
   std::uint64_t stale_ = 0;
+  std::uint64_t last_stale_us_ = 0;
   std::uint64_t exchanges_ = 0;
   bool marks_bound_ = false;  // the catalogue has TIME_MARK (and LOCKSTEP_MODE)
   std::optional<Delivery> declared_;

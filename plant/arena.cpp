@@ -20,7 +20,8 @@ void ObstacleDef::validate(const std::string& at) const {
   if (shape == Shape::Circle) {
     v.check(radius > 0.0 && radius < 5.0, "radius", "must be in (0, 5) m", radius);
   } else {
-    v.check(half_extents.x() > 0.0 && half_extents.y() > 0.0, "half_extents", "must be > 0");
+    v.check(half_extents.x() > 0.0 && half_extents.y() > 0.0 && half_extents.x() <= 500.0 && half_extents.y() <= 500.0,
+            "half_extents", "must be in (0, 500] m");
     v.check(std::isfinite(angle), "angle", "must be finite");
   }
 }

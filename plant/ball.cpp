@@ -18,9 +18,9 @@ namespace hil::plant {
 void BallDef::validate(const std::string& at) const {
   const Validator v(at);
   v.check(radius >= 0.005 && radius <= 0.2, "radius", "must be in [0.005, 0.2] m", radius);
-  v.check(mass > 0.0, "mass", "must be > 0", mass);
+  v.check(mass > 0.0 && mass <= 10.0, "mass", "must be in (0, 10] kg", mass);
   v.check(restitution >= 0.0 && restitution <= 1.0, "restitution", "must be in [0, 1]", restitution);
-  v.check(friction >= 0.0, "friction", "must be >= 0", friction);
+  v.check(friction >= 0.0 && friction <= 10.0, "friction", "must be in [0, 10]", friction);
   v.check(rolling_decel >= 0.0, "rolling_decel", "must be >= 0", rolling_decel);
   v.check(linear_damping >= 0.0, "linear_damping", "must be >= 0", linear_damping);
   v.check(restitution_threshold >= 0.0, "restitution_threshold", "must be >= 0",
@@ -29,7 +29,7 @@ void BallDef::validate(const std::string& at) const {
 
 void ScatterDef::validate(const std::string& at) const {
   const Validator v(at);
-  v.check(count >= 0 && count <= 100000, "count", "must be in [0, 100000]", count);
+  v.check(count >= 0 && count <= kMaxBalls, "count", "must be in [0, 1000] (with the balls listed)", count);
   v.check(wall_margin >= 0.0, "wall_margin", "must be >= 0", wall_margin);
   v.check(min_separation >= 0.0, "min_separation", "must be >= 0", min_separation);
   v.check(keep_out >= 0.0, "keep_out", "must be >= 0", keep_out);

@@ -51,6 +51,9 @@ struct BallSpawn {
 
 // Seeded random scatter over the arena, keeping clear of walls, obstacles, other balls, the
 // robot's start pose and the clearing bin.
+// Balls in one run, listed and scattered together: beyond this a run takes minutes and gigabytes.
+inline constexpr int kMaxBalls = 1000;
+
 struct ScatterDef {
   int count = 0;                // balls to scatter
   double wall_margin = 0.3;     // m, from the walls

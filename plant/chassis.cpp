@@ -20,7 +20,7 @@ void ChassisDef::validate(const std::string& at) const {
   v.check(width > 0.05 && width < 5.0, "width", "must be in (0.05, 5) m", width);
   v.check(std::abs(footprint_offset) < 0.5 * length, "footprint_offset",
           "must keep the axle under the footprint", footprint_offset);
-  v.check(mass > 0.0, "mass", "must be > 0", mass);
+  v.check(mass >= 0.1 && mass <= 1000.0, "mass", "must be in [0.1, 1000] kg", mass);  // Box2D's floats, a robot's range
   v.check(wheel_radius > 0.005 && wheel_radius < 1.0, "wheel_radius", "must be in (0.005, 1) m",
           wheel_radius);
   v.check(track_width > 0.02 && track_width <= 2.0 * width, "track_width",

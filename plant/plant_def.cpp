@@ -13,12 +13,19 @@ void PlantDef::validate(const std::string& at) const {
   collector.validate(v.path("collector"));
   storage.validate(v.path("storage"));
   serve.validate(v.path("serve"));
+  v.check(balls.size() + static_cast<std::size_t>(scatter.count) <= static_cast<std::size_t>(kMaxBalls), "balls",
+          "at most 1000 balls, listed and scattered together");
   for (std::size_t i = 0; i < balls.size(); ++i) {
     const std::string where = v.path("balls") + "[" + std::to_string(i) + "]";
     if (!arena.contains(balls[i].position, ball.radius))
       throw ConfigError(where + ".position", "outside the arena");
-    if (!balls[i].velocity.allFinite()) throw ConfigError(where + ".velocity", "must be finite");
+    if (!balls[i].velocity.allFinite() || balls[i].velocity.norm() > 100.0)
+      throw ConfigError(where + ".velocity", "must be finite and at most 100 m/s");
+    for (std::size_t j = 0; j < i; ++j)  // Box2D pushes overlapping balls apart violently: a typo, not a scene
+      if ((balls[i].position - balls[j].position).norm() < 2.0 * ball.radius)
+        throw ConfigError(where + ".position", "overlaps balls[" + std::to_string(j) + "]");
   }
+  v.check(std::isfinite(start.heading) && std::abs(start.heading) <= 1000.0, "start.heading_deg", "must be finite and within ±57 000°");
   v.check(arena.contains(start.position, 0.5 * chassis.width), "start",
           "the robot must start inside the arena");
   v.check(contact_release >= SimTime::zero(), "contact_release", "must be >= 0",

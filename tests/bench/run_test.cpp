@@ -209,6 +209,12 @@ TEST(Run, ALatchedFirmwareThatNeverAsksToWakeStillGetsItsInputsWhenDue) {
   EXPECT_GT(check(r, "protocol").metrics.at("latched_stops"), 1000.0);
 }
 
+TEST(Run, AFirmwareAnsweringStepDoneForTheWrongTimeHangsAndTheReasonSaysItDidAnswer) {
+  const RunResult r = runScenario(scripted("--wrong-time-after 200"), {});
+  EXPECT_EQ(r.verdict, Verdict::Hang);
+  EXPECT_NE(r.reason.find("STEP_DONE for other times, the last for "), std::string::npos) << r.reason;
+}
+
 TEST(Run, AFirmwareThatStopsAnsweringEndsAsAHangWithTheLastTimeReached) {
   const RunResult r = runScenario(scripted("--hang-after 500"), {});
   EXPECT_EQ(r.verdict, Verdict::Hang);

@@ -85,6 +85,22 @@ TEST(Scenario, RejectsImpossibleValuesByKey) {
   EXPECT_NE(errorOf("seed: [1\n").find("s.yaml:"), std::string::npos);  // a YAML syntax error
 }
 
+// What a hostile tester fed the bench (issue 17): each was accepted by `check` and then crashed
+// Box2D, ran for minutes at gigabytes, or was silently ignored; now each names its place and key.
+TEST(Scenario, RefusesPhysicallyImpossibleWorldsWhereTheyAreWritten) {
+  const std::pair<const char*, const char*> cases[] = {
+      {"plant:\n  chassis: {mass: 1e39}\n", "s.yaml:2:19: plant.chassis.mass: must be in [0.1, 1000] kg"},
+      {"plant:\n  chassis: {mass: 1e308}\n", "plant.chassis.mass"},
+      {"plant:\n  ball: {mass: 50}\n", "plant.ball.mass"},
+      {"plant:\n  start: {heading_deg: 1e308}\n", "plant.start.heading_deg: must be finite"},
+      {"plant:\n  scatter: {count: 10000}\n", "s.yaml:2:20: plant.scatter.count"},
+      {"plant:\n  balls: [[1, 1], [1.01, 1]]\n", "plant.balls[1].position: overlaps balls[0]"},
+      {"plant:\n  arena: {obstacles: [{box: [1, 1], half_extents: [1e308, 1]}]}\n", "half_extents: must be in (0, 500] m"},
+      {"firmware: reference\nlink: bogus://x\n", "link: the in-process reference firmware has no link"},
+  };
+  for (const auto& [yaml, message] : cases) EXPECT_NE(errorOf(yaml).find(message), std::string::npos) << yaml << " -> " << errorOf(yaml);
+}
+
 TEST(Scenario, ExtendsAnotherFileAndOverridesItKeyByKey) {
   const auto dir = std::filesystem::temp_directory_path() / "hil_scenario_test";
   std::filesystem::create_directories(dir);

@@ -1,7 +1,8 @@
 // hil_scripted_firmware: a deliberately simple firmware for the bench's own tests. It answers
 // each SYNC with STEP_DONE, sends a wheel command every 5 ms of simulated time, and misbehaves
 // on request: --hang-after N (stops answering after N SYNCs, staying connected), --exit-after N
-// (exits after N SYNCs), --garbage (adds frames of unknown ids and wrong lengths each step).
+// (exits after N SYNCs), --garbage (adds frames of unknown ids and wrong lengths each step),
+// --wrong-time-after N (from its Nth SYNC on, its STEP_DONE names a time 1 ms off).
 // Delivery: --latched declares latched delivery; --wake-us N asks to wake every N µs (0: never,
 // only on input); --react answers every SYNC that brought inputs with a wheel command at once,
 // as an event-driven firmware would (one that then cannot take its inputs latched).
@@ -26,7 +27,7 @@ fw::Frame latchedDeclaration() { return fw::msg::pack(fw::msg::LockstepMode{.del
 int main(int argc, char** argv) {
   CLI::App app{"hil_scripted_firmware"};
   std::string url;
-  int hang_after = -1, exit_after = -1;
+  int hang_after = -1, exit_after = -1, wrong_time_after = -1;
   bool garbage = false, latched = false, react = false;
   std::uint64_t wake_us = 5000;
   app.add_option("url", url)->required();
@@ -36,6 +37,7 @@ int main(int argc, char** argv) {
   app.add_option("--hang-after", hang_after);
   app.add_option("--exit-after", exit_after);
   app.add_flag("--garbage", garbage);
+  app.add_option("--wrong-time-after", wrong_time_after);
   CLI11_PARSE(app, argc, argv);
   try {
     auto link = hil::fwif::openTransport(url);
@@ -73,7 +75,9 @@ int main(int argc, char** argv) {
         short_cmd.len = 2;
         link->send(short_cmd);
       }
-      link->send(hil::fwlink::fromFirmware(wake_us == 0 ? fw::makeStepDoneWaitingForInput(t) : fw::makeStepDone(t, next_command - t)));
+      const std::uint64_t answered = wrong_time_after >= 0 && syncs >= wrong_time_after ? t + 1000 : t;
+      link->send(hil::fwlink::fromFirmware(wake_us == 0 ? fw::makeStepDoneWaitingForInput(answered)
+                                                        : fw::makeStepDone(answered, next_command - t)));
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "hil_scripted_firmware: %s\n", e.what());

@@ -130,6 +130,8 @@ INSTANTIATE_TEST_SUITE_P(
         Bad{"BO_ 100 A: 8 ECU\n SG_ S m1 : 0|8@1+ (1,0) [0|1] \"\" X\n", 2, 1, "no multiplexor"},
         Bad{"BO_ 100 A: 8 ECU\n SG_ S : 0|8@1+ (1,0) [0|1e999] \"\" X\n", 2, 26, "malformed number"},
         Bad{"BO_ 100 A: 8 ECU\nBO_TX_BU_ 100 : ECU\n", 2, 1, "without its closing ';'", true},
+        Bad{"BA_DEF_ BO_ \"GenMsgCycleTime\" INT -100 10000;\nBO_ 100 A: 8 ECU\nBA_ \"GenMsgCycleTime\" BO_ 100 -5;\n", 2, 1,
+            "GenMsgCycleTime -5 ms", true},
         Bad{"BO_ 100 A: 8 ECU\n SG_ A M : 0|8@1+ (1,0) [0|1] \"\" X\nSG_MUL_VAL_ 100 A A 1-1;\n", 2, 1, "cycle"}));
 
 TEST(DbcParser, DropsCanDbsIndependentSignalsMessageAndReadsAByteOrderMark) {

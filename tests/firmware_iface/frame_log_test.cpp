@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "common/error.hpp"
+#include "common/text_file.hpp"
 
 namespace hil::fwif {
 namespace {
@@ -63,6 +64,34 @@ TEST(FrameLog, WritesCandumpLinesBothDirectionsAndReadsThemBack) {
   EXPECT_EQ(frames[1].frame, b);
   // pcapng: section header, two interfaces, two packets; each block's length is a multiple of 4.
   EXPECT_EQ(std::filesystem::file_size(dir / "f.pcapng") % 4, 0u);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(FrameLog, ALogCutMidLineByAKillReadsToItsLastCompleteLine) {
+  const auto dir = tempDir();
+  {
+    std::ofstream out(dir / "cut.log");
+    out << "(0.001000) b2f 080#1234\n(0.002000) f2b 081#56\n(0.003000) b2f 08";  // killed mid-write
+  }
+  const std::vector<LoggedFrame> frames = readCandumpLog(dir / "cut.log");
+  ASSERT_EQ(frames.size(), 2u);
+  EXPECT_EQ(frames[1].time, SimTime::ms(2));
+  // The same cut line followed by more is no cut: it names its line.
+  {
+    std::ofstream out(dir / "cut.log");
+    out << "(0.001000) b2f 080#1234\n(0.003000) b2f 08\n(0.004000) b2f 080#12\n";
+  }
+  EXPECT_THROW(readCandumpLog(dir / "cut.log"), ConfigError);
+  // The writer writes whole lines only: with its chunk unflushed the file holds none of a line.
+  {
+    FrameLog log({dir / "w.log", {}, {}});
+    for (int i = 0; i < 5000; ++i) log.write(SimTime::us(i), 0, Direction::ToFirmware, CanFrame{});
+    const std::string partial = readTextFile(dir / "w.log").value_or("");
+    EXPECT_TRUE(partial.empty() || partial.back() == '\n') << "a write ended mid-line";
+    EXPECT_GT(partial.size(), 0u);  // 5000 lines are more than one 64 KiB chunk
+    EXPECT_TRUE(log.flush());
+  }
+  EXPECT_EQ(readCandumpLog(dir / "w.log").size(), 5000u);
   std::filesystem::remove_all(dir);
 }
 
