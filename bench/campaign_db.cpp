@@ -6,6 +6,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/error.hpp"
+
 namespace hil::bench {
 namespace {
 
@@ -35,6 +37,15 @@ struct Stmt {
   }
 };
 
+// The next row of `q`: true for a row, false at the end; a corrupt file is an error, never
+// "no more rows" (a regression gate over an empty read would pass).
+bool nextRow(const Stmt& q, sqlite3* db, const std::string& path) {
+  const int rc = sqlite3_step(q.s);
+  if (rc == SQLITE_ROW) return true;
+  if (rc == SQLITE_DONE) return false;
+  throw ConfigError(path, std::string("cannot read: ") + sqlite3_errmsg(db));
+}
+
 }  // namespace
 
 CampaignDb::CampaignDb(const std::filesystem::path& path) : path_(path.string()) {
@@ -45,7 +56,25 @@ CampaignDb::CampaignDb(const std::filesystem::path& path) : path_(path.string())
     throw std::runtime_error(path_ + ": " + why);
   }
   sqlite3_busy_timeout(db_, 10000);  // ms: another process writing the same file waits, never spins forever
-  exec(kSchema);
+  try {
+    checkIntegrity();
+    exec(kSchema);
+  } catch (const ConfigError&) {
+    sqlite3_close(db_);
+    throw;
+  } catch (const std::runtime_error& e) {  // "file is not a database", a schema that cannot be made
+    sqlite3_close(db_);
+    throw ConfigError(path_, e.what());
+  }
+}
+
+// A damaged file is reported, never read as a shorter one nor rebuilt over.
+void CampaignDb::checkIntegrity() const {
+  Stmt q(db_, "PRAGMA quick_check");  // integrity_check less the index cross-checks: O(pages)
+  std::string problems;
+  while (sqlite3_step(q.s) == SQLITE_ROW)
+    if (const std::string line = q.col(0); line != "ok") problems += (problems.empty() ? "" : "; ") + line;
+  if (!problems.empty()) throw ConfigError(path_, "the database is corrupted (quick_check: " + problems.substr(0, 300) + ")");
 }
 
 CampaignDb::~CampaignDb() { sqlite3_close(db_); }
@@ -62,7 +91,7 @@ void CampaignDb::exec(const char* sql) const {
 std::set<std::string> CampaignDb::finishedIds() const {
   std::set<std::string> out;
   Stmt q(db_, "SELECT id FROM runs");
-  while (sqlite3_step(q.s) == SQLITE_ROW) out.insert(q.col(0));
+  while (nextRow(q, db_, path_)) out.insert(q.col(0));
   return out;
 }
 
@@ -98,7 +127,7 @@ std::vector<RunRecord> CampaignDb::all() const {
   std::vector<RunRecord> out;
   Stmt q(db_, "SELECT id, scenario, fault_set, fault_kind, faults, seed, verdict, reason, failed_checks, metrics, firmware, "
               "firmware_hash, wall_s, sim_s, outcome, report_dir FROM runs ORDER BY id");
-  while (sqlite3_step(q.s) == SQLITE_ROW) {
+  while (nextRow(q, db_, path_)) {
     RunRecord r;
     r.id = q.col(0);
     r.scenario = q.col(1);
@@ -159,7 +188,7 @@ void CampaignDb::setMeta(const std::string& key, const std::string& value) {
 std::string CampaignDb::meta(const std::string& key) const {
   Stmt q(db_, "SELECT value FROM meta WHERE key = ?");
   q.text(1, key);
-  return sqlite3_step(q.s) == SQLITE_ROW ? q.col(0) : "";
+  return nextRow(q, db_, path_) ? q.col(0) : "";
 }
 
 }  // namespace hil::bench

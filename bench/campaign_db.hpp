@@ -29,7 +29,8 @@ struct RunRecord {
 
 class CampaignDb {
  public:
-  // Opens or creates; throws std::runtime_error naming the file.
+  // Opens or creates; throws ConfigError naming the file when it is no database or a damaged one
+  // (SQLite's quick_check), std::runtime_error when it cannot be opened.
   explicit CampaignDb(const std::filesystem::path& path);
   ~CampaignDb();
   CampaignDb(const CampaignDb&) = delete;
@@ -45,6 +46,7 @@ class CampaignDb {
 
  private:
   void exec(const char* sql) const;
+  void checkIntegrity() const;  // throws ConfigError naming the file when SQLite finds it damaged
   sqlite3* db_ = nullptr;
   std::string path_;
 };

@@ -1,5 +1,9 @@
 #include "bench/campaign_runner.hpp"
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -96,11 +100,37 @@ std::string runScenarioText(const faults::RunSpec& run) {
   return std::string("# written by hilbench campaign for ") + run.id + "\n" + e.c_str() + "\n";
 }
 
+namespace {
+
+// Holds `<out>/.campaign.lock` (flock) for the campaign's life: a second campaign on the same
+// folder would interleave its runs' reports with this one's.
+class OutLock {
+ public:
+  explicit OutLock(const std::filesystem::path& out) {
+    const std::string path = (out / ".campaign.lock").string();
+    fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd_ < 0) throw ConfigError("--out", out.string() + ": cannot create " + path);
+    if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+      ::close(fd_);
+      throw ConfigError("--out", out.string() + ": another campaign is running in this folder (it holds " + path + ")");
+    }
+  }
+  ~OutLock() { ::close(fd_); }
+  OutLock(const OutLock&) = delete;
+  OutLock& operator=(const OutLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
+
+}  // namespace
+
 CampaignProgress runCampaign(const faults::CampaignSpec& spec, const CampaignOptions& opt) {
   const std::vector<faults::RunSpec> runs = faults::shard(faults::expand(spec), opt.shard_k, opt.shard_n);
   for (const faults::RunSpec& r : runs)  // every run's scenario must load before any runs
     parseScenario(runScenarioText(r), spec.file + " (" + r.id + ")", std::filesystem::absolute(r.scenario).parent_path());
   std::filesystem::create_directories(opt.out / "runs");
+  const OutLock lock(opt.out);
   CampaignDb db(opt.db);
   db.setMeta("campaign", spec.name);
   db.setMeta("tolerance", std::to_string(spec.tolerance));

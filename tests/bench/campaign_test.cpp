@@ -4,6 +4,7 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <fstream>
 #include <thread>
 
 #include <gtest/gtest.h>
@@ -11,6 +12,7 @@
 #include "bench/campaign_db.hpp"
 #include "bench/campaign_report.hpp"
 #include "bench/firmware_process.hpp"
+#include "common/error.hpp"
 
 namespace hil::bench {
 namespace {
@@ -107,6 +109,17 @@ TEST(CampaignRun, ResumesAfterBeingKilledAndRecordsEveryRunExactlyOnce) {
   EXPECT_EQ(table(db), table(whole / "campaign.db"));
 }
 
+TEST(CampaignRun, ASecondCampaignOnTheSameFolderIsRefusedWhileTheFirstRuns) {
+  const auto d = fresh("locked");
+  ChildProcess first({HILBENCH, "campaign", kCampaign, "--out", d.string(), "--jobs", "1", "--quiet"});
+  for (int i = 0; i < 600 && !std::filesystem::exists(d / "campaign.db"); ++i) std::this_thread::sleep_for(100ms);
+  EXPECT_EQ(hilbench({"campaign", kCampaign, "--out", d.string(), "--quiet"}), 2);
+  first.signal(SIGKILL);
+  first.wait(10s);
+  // Its lock went with it: the campaign resumes there.
+  EXPECT_EQ(hilbench({"campaign", kCampaign, "--out", d.string(), "--jobs", "2", "--quiet"}), 0);
+}
+
 TEST(CampaignRun, ShardsMergedEqualTheUnshardedCampaign) {
   const auto d = fresh("shards");
   for (const char* k : {"1/3", "2/3", "3/3"})
@@ -117,6 +130,37 @@ TEST(CampaignRun, ShardsMergedEqualTheUnshardedCampaign) {
   const auto whole = fresh("unsharded");
   ASSERT_EQ(hilbench({"campaign", kCampaign, "--out", whole.string(), "--quiet"}), 0);
   EXPECT_EQ(table(d / "all.db"), table(whole / "campaign.db"));
+}
+
+TEST(CampaignDatabase, ADamagedFileIsReportedNeverReadAsAShorterOne) {
+  const auto d = fresh("corrupt");
+  const auto db = d / "campaign.db";
+  {
+    CampaignDb c(db);
+    for (int i = 0; i < 400; ++i) {
+      RunRecord r;
+      r.id = "s/f/seed" + std::to_string(i);
+      r.reason = std::string(200, 'x');  // enough rows for several pages
+      c.insert(r);
+    }
+  }
+  ASSERT_EQ(CampaignDb(db).all().size(), 400u);
+  {  // garbage over a page in the middle of the file, as a bad disk or a careless copy leaves it
+    std::fstream f(db, std::ios::in | std::ios::out | std::ios::binary);
+    f.seekp(static_cast<std::streamoff>(std::filesystem::file_size(db) / 2));
+    const std::string junk(4096, '\x5A');
+    f.write(junk.data(), static_cast<std::streamsize>(junk.size()));
+  }
+  try {
+    CampaignDb damaged(db);
+    damaged.all();
+    ADD_FAILURE() << "a damaged database was read";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find(db.string()), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(hilbench({"report", db.string()}), 2);  // not an empty table and exit 0
+  std::ofstream(d / "text.db") << "not a database at all, just text that is long enough to be a header of one...";
+  EXPECT_EQ(hilbench({"report", (d / "text.db").string()}), 2);
 }
 
 TEST(Outcomes, FollowTheChecksAndTheGoldenRun) {
