@@ -92,7 +92,7 @@ bool ClosedLoop::stopDue(SimTime t) const {
 bool ClosedLoop::notifyTaps() {
   const Observation o{stop_.t,           plant_.truth(),       stop_.events, stop_.decoded, stop_.to_firmware,
                       stop_.undecodable, stop_.from_firmware, state_,       wakeup_,       stop_.latched,
-                      pacer_ ? &pacer_->lateness() : nullptr,   stop_.arrived};
+                      pacer_ ? &pacer_->lateness() : nullptr,   stop_.arrived, link_.stats().protocol_errors};
   bool ends = false;
   for (StopTap* tap : taps_) {
     tap->observe(o);

@@ -78,8 +78,8 @@ class Replay {
     }
     decodeFirmwareFrames(received_, st.t, arrived_, catalogue_, decoded_, undecodable_, state_);
     if (apply) countCommands(decoded_, state_);
-    const Observation o{st.t,   st.truth,  st.events,  decoded_, to,      undecodable_, received_,
-                        state_, st.wakeup, st.latched, bench,    arrived_};
+    const Observation o{st.t,   st.truth,  st.events,  decoded_, to,       undecodable_,  received_,
+                        state_, st.wakeup, st.latched, bench,    arrived_, st.link_errors};
     for (auto& c : checks_) c->observe(o);
     if (windows != nullptr) {
       if (!trajectory_) trajectory_.emplace(st.truth, *windows);

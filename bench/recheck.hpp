@@ -5,7 +5,8 @@
 // Each stop of the truth log gets the frames logged since the previous stop, decoded as the
 // run decoded them, so a lockstep run's outputs give the run's own verdicts. Without a truth
 // log every distinct timestamp is a stop, and the checks that need the plant's truth say
-// "not judged: no truth" instead of passing.
+// "not judged: no truth" instead of passing (the link's protocol errors, which are in no frame
+// log, come from the truth log too).
 // A capture whose channels are not the bench's b2f/f2b (can0, …) is read by the catalogue:
 // a frame of a message the bench sends went to the firmware, any other came from it; its times
 // count from its first frame.

@@ -6,6 +6,7 @@
 // that is an end condition says so after the stop, and the loop ends there.
 
 #include <cstddef>
+#include <cstdint>
 #include <span>
 
 #include "bench/firmware_state.hpp"
@@ -32,6 +33,7 @@ struct Observation {
   bool latched = false;                                // to_firmware went latched (publish times ≤ t), not each at its time
   const BenchLateness* bench = nullptr;                // real time: where the bench itself was late (lockstep: nullptr)
   std::span<const SimTime> arrived;                    // real time: when each of `received` arrived (lockstep: empty, all at t)
+  std::uint64_t link_errors = 0;                       // the link's protocol errors so far: bytes or datagrams that were no frame
 };
 
 class StopTap {

@@ -187,7 +187,7 @@ void TruthLogWriter::observe(const Observation& o) {
   Out r(record_);
   r.raw(kStopTag);
   const auto to = static_cast<std::uint32_t>(o.to_firmware.size()), from = static_cast<std::uint32_t>(o.received.size());
-  ios(r, o.t, o.wakeup, o.latched, to, from);
+  ios(r, o.t, o.wakeup, o.latched, to, from, o.link_errors);
   const std::size_t mask_at = record_.size();
   std::uint8_t mask = 0;
   r.raw(mask);
@@ -249,7 +249,7 @@ bool TruthLogReader::next(RecordedStop& stop) {
   }
   if (tag != kStopTag) in.fail("unknown record tag " + std::to_string(static_cast<int>(tag)));
   std::uint8_t mask = 0;
-  ios(in, stop.t, stop.wakeup, stop.latched, stop.to_firmware, stop.from_firmware, mask);
+  ios(in, stop.t, stop.wakeup, stop.latched, stop.to_firmware, stop.from_firmware, stop.link_errors, mask);
   for (unsigned g = 0; g < kGroupCount; ++g)
     if (mask & 1u << g) group(in, truth_, g);
   stop.truth = truth_;

@@ -7,8 +7,8 @@
 // in order (bench/recheck.hpp pairs them with the logged frames).
 //
 // Binary, little-endian, versioned: "HILTRUTH" u32 version, then records, each a u8 tag —
-//   'S' stop: i64 t, i64 wakeup, u8 latched, u32 frames to, u32 frames from, u8 mask, the truth's
-//             groups in the mask, u32 n, n events
+//   'S' stop: i64 t, i64 wakeup, u8 latched, u32 frames to, u32 frames from, u64 link errors so
+//             far, u8 mask, the truth's groups in the mask, u32 n, n events
 //   'E' end:  i64 end, i64 reached, u8 firmware_failed, u8 verdict, str reason, all groups,
 //             u32 n, n fault windows, u32 n, n late spans
 // A truth group (chassis, wheels, storage, …) unchanged since the previous stop is not repeated:
@@ -39,6 +39,7 @@ struct RecordedStop {
   // The frames frames.log has of this stop, in each direction (in real time a frame that
   // arrived late still belongs to the stop that read it, whatever its time).
   std::uint32_t to_firmware = 0, from_firmware = 0;
+  std::uint64_t link_errors = 0;  // the link's protocol errors so far (they are in no frame log)
   plant::Truth truth;
   std::vector<plant::PlantEvent> events;
 };

@@ -68,6 +68,7 @@ TEST(Recheck, FailuresHangsAndLatchedInputsOfARunAreJudgedOfflineAsTheRunJudgedT
       {"--garbage", Verdict::Fail},                            // undecodable frames: protocol fails
       {"--latched --react --wake-us 20000", Verdict::Fail},    // inputs wait for its wake-ups: latency fails
       {"--hang-after 500", Verdict::Hang},                     // it stops answering
+      {"--bad-datagrams", Verdict::Fail},                      // garbage on the link, in no frame log: protocol fails
   };
   for (const auto& [args, verdict] : cases) {
     const Scenario s = scripted(args);

@@ -215,6 +215,15 @@ TEST(Run, AFirmwareAnsweringStepDoneForTheWrongTimeHangsAndTheReasonSaysItDidAns
   EXPECT_NE(r.reason.find("STEP_DONE for other times, the last for "), std::string::npos) << r.reason;
 }
 
+TEST(Run, DatagramsOfNoFramesSizeFailTheProtocolCheckWithTheirCount) {
+  const RunResult r = runScenario(scripted("--bad-datagrams"), {});
+  const CheckResult& p = check(r, "protocol");
+  EXPECT_TRUE(p.failed()) << p.summary;
+  EXPECT_GT(p.metrics.at("link_errors"), 100.0) << p.summary;  // two a stop
+  EXPECT_EQ(static_cast<double>(r.link_stats.protocol_errors), p.metrics.at("link_errors"));
+  EXPECT_NE(p.summary.find("of them garbage on the link"), std::string::npos) << p.summary;
+}
+
 TEST(Run, AFirmwareThatStopsAnsweringEndsAsAHangWithTheLastTimeReached) {
   const RunResult r = runScenario(scripted("--hang-after 500"), {});
   EXPECT_EQ(r.verdict, Verdict::Hang);

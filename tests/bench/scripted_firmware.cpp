@@ -2,10 +2,14 @@
 // each SYNC with STEP_DONE, sends a wheel command every 5 ms of simulated time, and misbehaves
 // on request: --hang-after N (stops answering after N SYNCs, staying connected), --exit-after N
 // (exits after N SYNCs), --garbage (adds frames of unknown ids and wrong lengths each step),
-// --wrong-time-after N (from its Nth SYNC on, its STEP_DONE names a time 1 ms off).
+// --wrong-time-after N (from its Nth SYNC on, its STEP_DONE names a time 1 ms off),
+// --bad-datagrams (each step also writes a 3-byte and a 200-byte datagram, no frame's size, on
+// a unix:// link's socket).
 // Delivery: --latched declares latched delivery; --wake-us N asks to wake every N µs (0: never,
 // only on input); --react answers every SYNC that brought inputs with a wheel command at once,
 // as an event-driven firmware would (one that then cannot take its inputs latched).
+#include <sys/socket.h>
+
 #include <chrono>
 #include <cstdio>
 #include <string>
@@ -28,7 +32,7 @@ int main(int argc, char** argv) {
   CLI::App app{"hil_scripted_firmware"};
   std::string url;
   int hang_after = -1, exit_after = -1, wrong_time_after = -1;
-  bool garbage = false, latched = false, react = false;
+  bool garbage = false, latched = false, react = false, bad_datagrams = false;
   std::uint64_t wake_us = 5000;
   app.add_option("url", url)->required();
   app.add_flag("--latched", latched);
@@ -38,6 +42,7 @@ int main(int argc, char** argv) {
   app.add_option("--exit-after", exit_after);
   app.add_flag("--garbage", garbage);
   app.add_option("--wrong-time-after", wrong_time_after);
+  app.add_flag("--bad-datagrams", bad_datagrams);
   CLI11_PARSE(app, argc, argv);
   try {
     auto link = hil::fwif::openTransport(url);
@@ -74,6 +79,11 @@ int main(int argc, char** argv) {
         cat.encode(hil::fwif::Group::WheelCmd, {1.0, 1.0, 0.0}, short_cmd);
         short_cmd.len = 2;
         link->send(short_cmd);
+      }
+      if (bad_datagrams && link->readableFd() >= 0) {
+        const std::string junk(200, '\x55');
+        ::send(link->readableFd(), junk.data(), 3, MSG_NOSIGNAL);
+        ::send(link->readableFd(), junk.data(), junk.size(), MSG_NOSIGNAL);
       }
       const std::uint64_t answered = wrong_time_after >= 0 && syncs >= wrong_time_after ? t + 1000 : t;
       link->send(hil::fwlink::fromFirmware(wake_us == 0 ? fw::makeStepDoneWaitingForInput(answered)
