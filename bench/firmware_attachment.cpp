@@ -84,7 +84,9 @@ std::vector<std::string> commandWithLink(const std::string& command, const std::
 
 }  // namespace
 
-AttachedFirmware::AttachedFirmware(const FirmwareSpec& spec, const std::filesystem::path& out) {
+AttachedFirmware::AttachedFirmware(const FirmwareSpec& spec, const std::filesystem::path& out,
+                                   const volatile std::sig_atomic_t* interrupted)
+    : interrupted_(interrupted) {
   switch (spec.kind) {
     case FirmwareSpec::Kind::Reference: startInProcess(); break;
     case FirmwareSpec::Kind::Exec: startProgram(spec, out); break;
@@ -172,18 +174,19 @@ void AttachedFirmware::startProgram(const FirmwareSpec& spec, const std::filesys
 // The program opens the pty's slave when it is ready, and a device flushes what came before
 // (a serial port's stale bytes): the opening (C, Sn, O) is repeated until the device answers it.
 void AttachedFirmware::awaitSlcanDevice(fwif::SlcanTransport& slcan, const std::string& url) {
-  for (int waited = 0; waited < 100 && child_->running(); ++waited) {  // 10 s
+  for (int waited = 0; waited < 100 && child_->running() && !interrupted(); ++waited) {  // 10 s
     slcan.openChannel();
     for (const auto until = std::chrono::steady_clock::now() + 100ms; std::chrono::steady_clock::now() < until;)
       slcan.receive(10ms);  // the replies; frames from before the run are not the run's
     if (slcan.openingAnswered()) return;
   }
-  failure_ = "the firmware on " + url + " never answered SLCAN's opening" + (child_->running() ? " within 10 s" : " (it exited)");
+  failure_ = interrupted() ? "interrupted (SIGINT/SIGTERM) while waiting for the firmware on " + url
+                          : "the firmware on " + url + " never answered SLCAN's opening" + (child_->running() ? " within 10 s" : " (it exited)");
   link_.reset();
 }
 
 void AttachedFirmware::awaitConnection(const std::string& url) {
-  for (int waited = 0; waited < 100 && !link_; ++waited) {  // 10 s for the firmware to connect
+  for (int waited = 0; waited < 100 && !link_ && !interrupted(); ++waited) {  // 10 s for the firmware to connect
     if (auto accepted = listener_->accept(100ms)) {
       accepted->setSpin(spin_);
       link_ = std::move(accepted);
@@ -191,7 +194,8 @@ void AttachedFirmware::awaitConnection(const std::string& url) {
       break;
     }
   }
-  if (!link_) failure_ = "the firmware did not connect to " + url + (child_->running() ? " within 10 s" : " (it exited)");
+  if (!link_ && interrupted()) failure_ = "interrupted (SIGINT/SIGTERM) while waiting for the firmware to connect to " + url;
+  else if (!link_) failure_ = "the firmware did not connect to " + url + (child_->running() ? " within 10 s" : " (it exited)");
 }
 
 namespace {
@@ -235,7 +239,7 @@ void AttachedFirmware::startQemu(const std::string& elf, const std::string& fram
   hash_ = fileHash(elf);
   emulated_ = true;
   std::string why;
-  for (int waited = 0; waited < 100 && !link_ && child_->running(); ++waited) {  // 10 s for QEMU to listen
+  for (int waited = 0; waited < 100 && !link_ && child_->running() && !interrupted(); ++waited) {  // 10 s for QEMU to listen
     try {
       const int fd = fwif::connectUnix(socket_path_, SOCK_STREAM, 100ms);
       if (framing == "slcan")
@@ -246,7 +250,9 @@ void AttachedFirmware::startQemu(const std::string& elf, const std::string& fram
       why = e.what();
     }
   }
-  if (!link_) {
+  if (!link_ && interrupted()) {
+    failure_ = "interrupted (SIGINT/SIGTERM) while waiting for QEMU to open " + socket_path_;
+  } else if (!link_) {
     const bool running = child_->running();
     failure_ = "QEMU did not open the USART's socket " + socket_path_ + (running ? " within 10 s (" + why + ")" : "");
     if (!running) failure_ += ": " + exitNote();

@@ -9,6 +9,7 @@
 // process is stopped before its link goes.
 
 #include <chrono>
+#include <csignal>
 #include <cstdint>
 #include <filesystem>
 #include <memory>
@@ -35,7 +36,10 @@ class AttachedFirmware {
   // Starts the firmware `spec` names; its stderr goes to `out`/firmware.stderr.log (`out`
   // empty: nowhere kept). Throws ConfigError when it cannot start (a bad link, no program); a
   // program that starts but never connects is no error: connected() is false, failure() says why.
-  explicit AttachedFirmware(const FirmwareSpec& spec, const std::filesystem::path& out = {});
+  // `interrupted` (a signal handler's flag), when it turns non-zero, ends a wait for the
+  // firmware to connect at once: interrupted() is then true.
+  explicit AttachedFirmware(const FirmwareSpec& spec, const std::filesystem::path& out = {},
+                            const volatile std::sig_atomic_t* interrupted = nullptr);
   ~AttachedFirmware();
   AttachedFirmware(const AttachedFirmware&) = delete;
   AttachedFirmware& operator=(const AttachedFirmware&) = delete;
@@ -46,6 +50,7 @@ class AttachedFirmware {
   const std::string& identity() const { return identity_; }          // what ran, over which link
   std::uint64_t hash() const { return hash_; }                        // FNV-1a of its executable (in-process: of the bench's build-id)
   const std::string& failure() const { return failure_; }            // why it never connected
+  bool interrupted() const { return interrupted_ != nullptr && *interrupted_ != 0; }
   // How a firmware process ended, for a verdict's reason: "QEMU exited with status 3: FAULT:
   // CFSR …" (a guest fault's registers, from its stderr); "" while it runs or in-process.
   std::string exitNote();
@@ -72,6 +77,7 @@ class AttachedFirmware {
   bool emulated_ = false;  // under QEMU: a slow first step (boot), bytes at the emulated USART's pace
   bool on_bus_ = false;
   int pty_slave_ = -1;  // slcan://pty, cobs://pty: the slave's descriptor, closed with the attachment
+  const volatile std::sig_atomic_t* interrupted_ = nullptr;
 };
 
 }  // namespace hil::bench

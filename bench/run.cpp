@@ -123,7 +123,7 @@ RunResult runScenario(const Scenario& s, const RunOptions& opt) {
   r.signal_map = loaded.signal_map;
   r.catalogue_hash = loaded.hash;
   r.dbc_warnings = std::move(loaded.warnings);
-  AttachedFirmware firmware(s.firmware, opt.out);
+  AttachedFirmware firmware(s.firmware, opt.out, opt.interrupted);
   r.firmware = firmware.identity();
   r.firmware_hash = firmware.hash();
   std::optional<fwif::FrameLog> log;
@@ -133,8 +133,8 @@ RunResult runScenario(const Scenario& s, const RunOptions& opt) {
     truth_log.emplace(opt.out / "truth.bin");
   }
   std::vector<std::unique_ptr<Check>> checks = s.checks.make({catalogue, s.loop.plant, s.loop.sensors});
-  if (!firmware.connected()) {
-    r.verdict = Verdict::Crash;
+  if (!firmware.connected()) {  // the firmware's failure, or an interrupt during the wait (no crash)
+    r.verdict = firmware.interrupted() ? Verdict::Error : Verdict::Crash;
     r.reason = firmware.failure();
     for (auto& c : checks) r.checks.push_back(c->finish(SimTime::zero(), true));
     if (truth_log) truth_log->finish({SimTime::zero(), SimTime::zero(), true, r.verdict, r.reason, {}, {}, {}});

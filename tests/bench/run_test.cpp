@@ -247,6 +247,17 @@ TEST(Run, AFirmwareThatNeverConnectsEndsAsACrash) {
   EXPECT_NE(r.reason.find("did not connect"), std::string::npos) << r.reason;
 }
 
+TEST(Run, AnInterruptWhileWaitingForTheFirmwareEndsTheRunAsInterruptedNotAsACrash) {
+  Scenario s = scripted("");
+  s.firmware = parseFirmwareSpec("exec:/bin/sleep 30");  // starts, never connects
+  const volatile std::sig_atomic_t interrupted = 1;          // SIGTERM came during the wait
+  RunOptions opt;
+  opt.interrupted = &interrupted;
+  const RunResult r = runScenario(s, opt);
+  EXPECT_EQ(r.verdict, Verdict::Error);
+  EXPECT_NE(r.reason.find("interrupted (SIGINT/SIGTERM) while waiting for the firmware"), std::string::npos) << r.reason;
+}
+
 TEST(Run, GarbageFromTheFirmwareIsCountedNotFatalAndTheChecksJudgeTheRest) {
   const RunResult r = runScenario(scripted("--garbage"), {});
   EXPECT_EQ(r.verdict, Verdict::Fail) << r.reason;  // it never reports state, pose or loop timing
