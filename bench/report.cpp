@@ -4,22 +4,11 @@
 #include <fstream>
 #include <sstream>
 
-
 #include "bench/run_report.hpp"
-#include "common/error.hpp"
-#include "common/text_file.hpp"
 #include "bench/trajectory_picture.hpp"
+#include "common/text_file.hpp"
 
 namespace hil::bench {
-namespace {
-
-
-void writeFile(const std::filesystem::path& p, const std::string& text) {
-  if (const std::string why = writeTextFile(p, text); !why.empty()) throw ConfigError(p.string(), why);
-}
-
-
-}  // namespace
 
 std::string xmlEscape(const std::string& s) {
   std::string out;
@@ -85,7 +74,6 @@ std::string verdictTable(const Scenario& s, const RunResult& r) {
   t << b;
   if (!r.rechecked.empty()) {
     t << "  rechecked offline, " << r.stops << " stops, from " << r.rechecked << "\n";
-    b[0] = '\0';
   } else if (const auto& bt = r.bench_timing) {
     std::snprintf(b, sizeof b,
                   "  realtime: bench lateness p50 %.0f / p99 %.0f / max %.0f us (own work per step p99 %.0f / max %.0f us); %llu of %llu "
@@ -94,11 +82,12 @@ std::string verdictTable(const Scenario& s, const RunResult& r) {
                   static_cast<unsigned long long>(bt->late_steps),
                   static_cast<unsigned long long>(bt->steps), static_cast<double>(bt->budget.count()),
                   static_cast<unsigned long long>(bt->missed), bt->scheduling.c_str());
+    t << b;
   } else {
     std::snprintf(b, sizeof b, "  lockstep %s, %llu stops (%.0f per simulated s)\n", r.delivery.c_str(),
                   static_cast<unsigned long long>(r.stops), r.reached.toSeconds() > 0 ? static_cast<double>(r.stops) / r.reached.toSeconds() : 0.0);
+    t << b;
   }
-  t << b;
   if (r.link_stats.bytes_sent > 0 && r.reached.toSeconds() > 0) {  // a serial line: its bytes bound an emulated run
     const double per_s = 1e-3 / r.reached.toSeconds();
     std::snprintf(b, sizeof b, "  link %s: %.1f KB sent, %.1f KB received per simulated s, %llu protocol errors\n", r.link.c_str(),
@@ -124,8 +113,8 @@ std::string verdictTable(const Scenario& s, const RunResult& r) {
 
 void writeReports(const Scenario& s, const RunResult& r, const std::filesystem::path& dir) {
   std::filesystem::create_directories(dir);
-  writeFile(dir / "report.json", reportJson(s, r));
-  writeFile(dir / "junit.xml", junitXml(s, r));
+  writeTextFile(dir / "report.json", reportJson(s, r));
+  writeTextFile(dir / "junit.xml", junitXml(s, r));
   drawTrajectory(s.loop.plant, r.trajectory, dir / "trajectory.png");
 }
 

@@ -85,11 +85,13 @@ struct NmeaOutput {
 
 void judgeChecks(RunResult& r) {
   std::string failed, inconclusive, not_judged;
+  std::size_t judged = 0;
   const auto add = [](std::string& list, const std::string& name) { list += (list.empty() ? "" : ", ") + name; };
   for (const CheckResult& c : r.checks) {
     if (c.failed()) add(failed, c.name);
     if (c.status == CheckStatus::Inconclusive) add(inconclusive, c.name);
     if (c.status == CheckStatus::NotJudged) add(not_judged, c.name);
+    else ++judged;
   }
   const std::string unjudged = not_judged.empty() ? "" : "; not judged: " + not_judged;
   if (!failed.empty()) {
@@ -99,8 +101,7 @@ void judgeChecks(RunResult& r) {
     r.verdict = Verdict::Inconclusive;
     r.reason = "inconclusive (the bench was late): " + inconclusive + unjudged;
   } else if (!not_judged.empty()) {
-    const std::size_t n = static_cast<std::size_t>(std::count(not_judged.begin(), not_judged.end(), ',')) + 1;
-    r.reason = "all " + std::to_string(r.checks.size() - n) + " judged checks passed" + unjudged;
+    r.reason = "all " + std::to_string(judged) + " judged checks passed" + unjudged;
   } else {
     r.reason = "all " + std::to_string(r.checks.size()) + " checks passed";
   }

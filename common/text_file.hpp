@@ -11,6 +11,8 @@
 #include <string_view>
 #include <system_error>
 
+#include "common/error.hpp"
+
 namespace hil {
 
 inline std::optional<std::string> readTextFile(const std::filesystem::path& path) {
@@ -22,9 +24,9 @@ inline std::optional<std::string> readTextFile(const std::filesystem::path& path
 }
 
 // Writes `text` to `path` through "<path>.part", renamed over `path` once complete: a killed
-// process or a full disk leaves the old file (or none), never a truncated one. Returns "" or
-// why it failed (the temporary file is removed).
-inline std::string writeTextFile(const std::filesystem::path& path, std::string_view text) {
+// process or a full disk leaves the old file (or none), never a truncated one. Throws
+// ConfigError naming the file and why (the temporary file is removed).
+inline void writeTextFile(const std::filesystem::path& path, std::string_view text) {
   const std::filesystem::path part = path.string() + ".part";
   bool ok = false;
   {
@@ -33,10 +35,10 @@ inline std::string writeTextFile(const std::filesystem::path& path, std::string_
   }
   std::error_code ec;
   if (ok) std::filesystem::rename(part, path, ec);
-  if (ok && !ec) return "";
+  if (ok && !ec) return;
   const std::string why = ok ? ec.message() : "cannot write (a full disk, or no permission)";
   std::filesystem::remove(part, ec);
-  return why;
+  throw ConfigError(path.string(), why);
 }
 
 }  // namespace hil

@@ -66,11 +66,6 @@ struct CampaignArgs {
   bool quiet = false;
 };
 
-// Writes a whole file or throws ConfigError naming it (exit status 2).
-void writeOrThrow(const std::filesystem::path& path, const std::string& text) {
-  if (const std::string why = hil::writeTextFile(path, text); !why.empty()) throw hil::ConfigError(path.string(), why);
-}
-
 void catchSignals() {
   struct sigaction sa {};
   sa.sa_handler = onSignal;
@@ -100,7 +95,7 @@ int campaign(const CampaignArgs& a) {
   const CampaignProgress p = runCampaign(spec, opt);
   const CampaignDb db(opt.db);
   const std::vector<RunRecord> runs = db.all();
-  writeOrThrow(opt.out / "junit.xml", campaignJunit(spec.name, runs));
+  hil::writeTextFile(opt.out / "junit.xml", campaignJunit(spec.name, runs));
   if (!a.quiet) {
     std::printf("%s: %d runs in shard %d/%d, %d already done, %d run now%s\n%s", spec.name.c_str(), p.total, opt.shard_k, opt.shard_n,
                 p.skipped, p.ran, p.interrupted ? " (interrupted: run again to finish)" : "", campaignSummary(runs).c_str());
@@ -135,7 +130,7 @@ int report(const std::string& file, const std::string& html, const std::string& 
     writeCampaignHtml(name, runs, html);
     std::printf("wrote %s/index.html\n", html.c_str());
   }
-  if (!junit.empty()) writeOrThrow(junit, campaignJunit(name, runs));
+  if (!junit.empty()) hil::writeTextFile(junit, campaignJunit(name, runs));
   return 0;
 }
 

@@ -2,6 +2,8 @@
 
 #include <cstdio>
 
+#include "bench/realtime_pacer.hpp"
+
 namespace hil::bench {
 
 std::string_view toString(CheckStatus s) {
@@ -54,6 +56,12 @@ void fail(CheckResult& r, SimTime t, std::string what, const fwif::CanFrame* fra
 void inconclusive(CheckResult& r, SimTime t, const std::string& what, const std::string& late) {
   if (r.status == CheckStatus::Passed) r.status = CheckStatus::Inconclusive;
   if (r.evidence.size() < kMaxEvidence) r.evidence.push_back({t, what + ", not judged: " + late, "", true});
+}
+
+void failTiming(CheckResult& r, const Observation& o, SimTime since, SimTime at, const std::string& what,
+                const fwif::CanFrame* frame) {
+  if (const auto late = o.bench ? o.bench->during(since, at) : std::nullopt) inconclusive(r, at, what, *late);
+  else fail(r, at, what, frame);
 }
 
 double quantileMs(const std::vector<std::int64_t>& sorted_us, double q) {

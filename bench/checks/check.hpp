@@ -87,6 +87,10 @@ void fail(CheckResult& r, SimTime t, std::string what, const fwif::CanFrame* fra
 // Adds evidence and marks a result that has not failed inconclusive: what would have failed it
 // was measured while the bench itself was late (`late` says how, from Observation::bench).
 void inconclusive(CheckResult& r, SimTime t, const std::string& what, const std::string& late);
+// A timing measurement over budget across (since, at]: a failure, unless the bench itself was
+// late in that interval (real time, Observation::bench), which makes it inconclusive instead.
+void failTiming(CheckResult& r, const Observation& o, SimTime since, SimTime at, const std::string& what,
+                const fwif::CanFrame* frame = nullptr);
 std::string formatSeconds(SimTime t);  // "12.345 s"
 
 }  // namespace hil::bench

@@ -10,7 +10,6 @@
 
 #include "bench/checks/cycle_check.hpp"
 
-#include "bench/realtime_pacer.hpp"
 #include "common/error.hpp"
 #include "firmware_iface/catalogue.hpp"
 
@@ -107,8 +106,7 @@ class CycleCheck final : public Check {
 
   // A timing failure in (since, d.at]: the firmware's, unless the bench itself was late then.
   void blame(const Observation& o, SimTime since, const DecodedFrame& d, const std::string& what) {
-    if (const auto late = o.bench ? o.bench->during(since, d.at) : std::nullopt) inconclusive(r_, d.at, what, *late);
-    else fail(r_, d.at, what, d.frame);
+    failTiming(r_, o, since, d.at, what, d.frame);
   }
 
   void heartbeat(const Observation& o, const fwif::views::FwState& state, const DecodedFrame& d) {

@@ -8,7 +8,6 @@
 
 #include "bench/checks/latency_check.hpp"
 
-#include "bench/realtime_pacer.hpp"
 #include "common/error.hpp"
 
 namespace hil::bench {
@@ -60,8 +59,7 @@ class LatencyCheck final : public Check {
       latencies_.push_back(l.count());
       if (l <= def_.max) continue;
       const std::string what = "no wheel command for " + formatSeconds(l) + " after sensor frames";
-      if (const auto late = o.bench ? o.bench->during(since, at) : std::nullopt) inconclusive(r_, at, what, *late);
-      else fail(r_, at, what);
+      failTiming(r_, o, since, at, what);
     }
     waiting_.erase(waiting_.begin(), answered);
   }

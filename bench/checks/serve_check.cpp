@@ -10,7 +10,6 @@
 
 #include "bench/checks/serve_check.hpp"
 
-#include "bench/realtime_pacer.hpp"
 #include "common/error.hpp"
 
 namespace hil::bench {
@@ -134,9 +133,8 @@ class ServeCheck final : public Check {
     const SimTime latency = d.at - emptied;
     slowest_stop_ = std::max(slowest_stop_, latency);
     if (latency <= def_.stop_within) return;
-    const std::string what = "serve stopped " + formatSeconds(latency) + " after the track emptied at " + formatSeconds(emptied);
-    if (const auto late = o.bench ? o.bench->during(emptied, d.at) : std::nullopt) inconclusive(r_, d.at, what, *late);
-    else fail(r_, d.at, what, d.frame);
+    failTiming(r_, o, emptied, d.at, "serve stopped " + formatSeconds(latency) + " after the track emptied at " + formatSeconds(emptied),
+               d.frame);
   }
 
   ServeCheckDef def_;
