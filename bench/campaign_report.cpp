@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "bench/report.hpp"
+#include "common/text_file.hpp"
 
 namespace hil::bench {
 namespace {
@@ -64,7 +65,7 @@ std::string campaignJunit(const std::string& name, const std::vector<RunRecord>&
 }
 
 void writeCampaignHtml(const std::string& name, const std::vector<RunRecord>& runs, const std::filesystem::path& dir) {
-  std::filesystem::create_directories(dir);
+  createDirectories(dir);
   std::set<std::string> scenarios, sets;
   std::map<std::pair<std::string, std::string>, Outcome> worst;
   for (const RunRecord& r : runs) {

@@ -17,6 +17,7 @@
 #include "bench/run_report.hpp"
 #include "bench/scenario.hpp"
 #include "common/error.hpp"
+#include "common/text_file.hpp"
 
 namespace hil::bench {
 namespace {
@@ -129,7 +130,7 @@ CampaignProgress runCampaign(const faults::CampaignSpec& spec, const CampaignOpt
   const std::vector<faults::RunSpec> runs = faults::shard(faults::expand(spec), opt.shard_k, opt.shard_n);
   for (const faults::RunSpec& r : runs)  // every run's scenario must load before any runs
     parseScenario(runScenarioText(r), spec.file + " (" + r.id + ")", std::filesystem::absolute(r.scenario).parent_path());
-  std::filesystem::create_directories(opt.out / "runs");
+  createDirectories(opt.out / "runs");
   const OutLock lock(opt.out);
   CampaignDb db(opt.db);
   db.setMeta("campaign", spec.name);
@@ -150,7 +151,7 @@ CampaignProgress runCampaign(const faults::CampaignSpec& spec, const CampaignOpt
     while (workers.size() < static_cast<std::size_t>(std::max(1, opt.jobs)) && next < todo.size() && !interrupted()) {
       Worker w{todo[next++], opt.out / "runs" / folderOf(todo[next - 1].id), nullptr, std::chrono::steady_clock::now()};
       std::filesystem::remove_all(w.dir);  // a run killed before: start it clean
-      std::filesystem::create_directories(w.dir);
+      createDirectories(w.dir);
       std::ofstream(w.dir / "scenario.yaml") << runScenarioText(w.spec);
       std::vector<std::string> argv = {opt.hilbench, "run", (w.dir / "scenario.yaml").string(), "--quiet", "--out", w.dir.string(),
                                        "--exit-with-parent"};

@@ -161,7 +161,7 @@ void AttachedFirmware::startProgram(const FirmwareSpec& spec, const std::filesys
   const std::string url = openLink(spec.link);
   const std::vector<std::string> argv = commandWithLink(spec.command, url);
   try {
-    child_ = std::make_unique<ChildProcess>(argv, out.empty() ? "" : (out / "firmware.stderr.log").string());
+    child_ = std::make_unique<ChildProcess>(argv, out.empty() ? "" : (out / "firmware.stderr.log").string(), kFirmwareOutputLimit);
   } catch (const std::runtime_error& e) {
     throw ConfigError("firmware", e.what());
   }
@@ -229,7 +229,7 @@ void AttachedFirmware::startQemu(const std::string& elf, const std::string& fram
                                       "-chardev", "socket,id=usart1,path=" + socket_path_ + ",server=on,wait=off",
                                       "-serial", "chardev:usart1", "-kernel", elf};
   try {
-    child_ = std::make_unique<ChildProcess>(argv, out.empty() ? "" : (out / "firmware.stderr.log").string());
+    child_ = std::make_unique<ChildProcess>(argv, out.empty() ? "" : (out / "firmware.stderr.log").string(), kFirmwareOutputLimit);
   } catch (const std::runtime_error& e) {
     throw ConfigError("firmware", e.what());
   }
@@ -263,7 +263,7 @@ std::string AttachedFirmware::exitNote() {
   if (!child_) return "";
   const int status = child_->wait(std::chrono::milliseconds(500));  // a closed link: it is going
   if (status < 0) return "";
-  std::string note = std::string(emulated_ ? "QEMU" : "the firmware") + " exited with status " + std::to_string(status);
+  std::string note = std::string(emulated_ ? "QEMU" : "the firmware") + " " + child_->howItEnded();
   const std::string err = child_->stderrText();
   if (const auto at = err.rfind("FAULT:"); at != std::string::npos) note += ": " + err.substr(at, err.find('\n', at) - at);
   return note;

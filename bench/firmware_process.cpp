@@ -3,8 +3,14 @@
 #include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
+#include <sys/prctl.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <set>
 
 #include <cstdlib>
 #include <cstring>
@@ -16,8 +22,65 @@
 extern char** environ;
 
 namespace hil::bench {
+namespace {
 
-ChildProcess::ChildProcess(const std::vector<std::string>& argv, std::string stderr_path) {
+// The children this process started itself (ChildProcess objects alive). Any other child is an
+// orphan it adopted as subreaper: a descendant of a firmware that outlived its parent.
+std::set<pid_t>& spawned() {
+  static std::set<pid_t> pids;
+  return pids;
+}
+
+// The children of this process that it did not spawn, read from /proc ("pid (comm) S ppid …").
+std::vector<pid_t> adoptedChildren() {
+  std::vector<pid_t> out;
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator("/proc", ec)) {
+    const std::string name = e.path().filename();
+    if (name.empty() || name.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::ifstream stat(e.path() / "stat");
+    std::string line;
+    if (!std::getline(stat, line)) continue;
+    const std::size_t close = line.rfind(')');
+    int ppid = 0;
+    char state = 0;
+    if (close == std::string::npos || std::sscanf(line.c_str() + close + 1, " %c %d", &state, &ppid) != 2) continue;
+    const pid_t pid = std::stoi(name);
+    if (ppid == ::getpid() && !spawned().contains(pid)) out.push_back(pid);
+  }
+  return out;
+}
+
+// Sets this process's file-size limit, with SIGXFSZ ignored, for as long as it lives: what a
+// child spawned meanwhile inherits (posix_spawn has no attribute for either). The bench is
+// single-threaded, so nothing of its own is written in between.
+class InheritedFileLimit {
+ public:
+  explicit InheritedFileLimit(std::uint64_t bytes) : on_(bytes > 0) {
+    if (!on_) return;
+    ::getrlimit(RLIMIT_FSIZE, &old_);
+    rlimit lim = old_;
+    lim.rlim_cur = std::min<rlim_t>(bytes, old_.rlim_max);
+    ::setrlimit(RLIMIT_FSIZE, &lim);
+    old_handler_ = ::signal(SIGXFSZ, SIG_IGN);
+  }
+  ~InheritedFileLimit() {
+    if (!on_) return;
+    ::setrlimit(RLIMIT_FSIZE, &old_);
+    ::signal(SIGXFSZ, old_handler_);
+  }
+  InheritedFileLimit(const InheritedFileLimit&) = delete;
+  InheritedFileLimit& operator=(const InheritedFileLimit&) = delete;
+
+ private:
+  bool on_;
+  rlimit old_{};
+  sighandler_t old_handler_ = SIG_DFL;
+};
+
+}  // namespace
+
+ChildProcess::ChildProcess(const std::vector<std::string>& argv, std::string stderr_path, std::uint64_t max_file_bytes) {
   if (argv.empty()) throw std::runtime_error("no program to start");
   own_err_file_ = stderr_path.empty();
   err_path_ = own_err_file_ ? "/tmp/hil_child_" + std::to_string(::getpid()) + "_" +
@@ -34,10 +97,18 @@ ChildProcess::ChildProcess(const std::vector<std::string>& argv, std::string std
   std::vector<char*> args;
   for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
-  const int rc = posix_spawnp(&pid_, args[0], &actions, &attr, args.data(), environ);
+  int rc = 0;
+  {
+    const InheritedFileLimit limit(max_file_bytes);
+    rc = posix_spawnp(&pid_, args[0], &actions, &attr, args.data(), environ);
+  }
   posix_spawn_file_actions_destroy(&actions);
   posix_spawnattr_destroy(&attr);
   if (rc != 0) throw std::runtime_error("cannot start '" + argv[0] + "': " + std::strerror(rc));
+  // A firmware's descendant that leaves its process group (setsid, a daemon) is reparented to
+  // this process instead of init, so that it can still be found and stopped with the run.
+  ::prctl(PR_SET_CHILD_SUBREAPER, 1);
+  spawned().insert(pid_);
 }
 
 ChildProcess::~ChildProcess() {
@@ -49,6 +120,11 @@ ChildProcess::~ChildProcess() {
     }
   }
   ::kill(-pid_, SIGKILL);  // anything it left behind in its group
+  spawned().erase(pid_);
+  for (const pid_t orphan : adoptedChildren()) {  // and anything that left the group
+    ::kill(orphan, SIGKILL);
+    ::waitpid(orphan, nullptr, 0);
+  }
   if (own_err_file_) ::unlink(err_path_.c_str());
 }
 
@@ -77,12 +153,18 @@ int ChildProcess::wait(std::chrono::milliseconds timeout) {
     const pid_t r = ::waitpid(pid_, &status, WNOHANG);
     if (r == pid_) {
       reaped_ = true;
-      status_ = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+      signal_ = WIFSIGNALED(status) ? WTERMSIG(status) : 0;
+      status_ = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + signal_;
       return status_;
     }
     if (std::chrono::steady_clock::now() >= deadline) return -1;
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
+}
+
+std::string ChildProcess::howItEnded() const {
+  if (signal_ != 0) return "was killed by signal " + std::to_string(signal_) + " (" + ::strsignal(signal_) + ")";
+  return "exited with status " + std::to_string(status_);
 }
 
 std::string ChildProcess::stderrText() const { return readTextFile(err_path_).value_or(""); }

@@ -2,21 +2,28 @@
 // A firmware (or any program) as a child process: spawned with posix_spawn (no shell) in its own
 // process group, its stdout and stderr captured to a file, waited for with a deadline (never an
 // unbounded wait); on destruction it gets SIGTERM, then SIGKILL a second later, with its group,
-// so a run never leaves a firmware behind.
+// so a run never leaves a firmware behind. The bench is its descendants' subreaper: one that
+// left the group (setsid) is reparented to the bench and killed with it too.
 
 #include <sys/types.h>
 
 #include <chrono>
+#include <cstdint>
 #include <string>
 #include <vector>
 
 namespace hil::bench {
 
+// What a firmware's output may grow to (bytes): far more than any diagnostic, far less than a disk.
+inline constexpr std::uint64_t kFirmwareOutputLimit = 64u << 20;
+
 class ChildProcess {
  public:
   // Throws std::runtime_error when the program cannot be started. `stderr_path` empty: a
-  // temporary file, removed with the object.
-  explicit ChildProcess(const std::vector<std::string>& argv, std::string stderr_path = "");
+  // temporary file, removed with the object. `max_file_bytes` > 0 caps every file the program
+  // writes, its captured output included (RLIMIT_FSIZE, with SIGXFSZ ignored: a write past it
+  // fails with EFBIG instead of killing it), so a firmware printing in a loop cannot fill the disk.
+  explicit ChildProcess(const std::vector<std::string>& argv, std::string stderr_path = "", std::uint64_t max_file_bytes = 0);
   ~ChildProcess();
   ChildProcess(const ChildProcess&) = delete;
   ChildProcess& operator=(const ChildProcess&) = delete;
@@ -25,6 +32,8 @@ class ChildProcess {
   bool running();  // reaps it when it has exited
   // The exit status (0–255), 128 + signal when killed by one, or -1 when still running at the deadline.
   int wait(std::chrono::milliseconds timeout);
+  // After wait() found it gone: "exited with status N" or "was killed by signal N (its name)".
+  std::string howItEnded() const;
   std::string stderrText() const;
 
  private:
@@ -33,6 +42,7 @@ class ChildProcess {
   std::string err_path_;
   bool own_err_file_ = true;
   int status_ = -1;
+  int signal_ = 0;  // the signal that killed it; 0: it exited
 };
 
 // The program `name` would run as: itself when it has a '/', else the first match in PATH.

@@ -112,7 +112,7 @@ std::string verdictTable(const Scenario& s, const RunResult& r) {
 }
 
 void writeReports(const Scenario& s, const RunResult& r, const std::filesystem::path& dir) {
-  std::filesystem::create_directories(dir);
+  createDirectories(dir);
   writeTextFile(dir / "report.json", reportJson(s, r));
   writeTextFile(dir / "junit.xml", junitXml(s, r));
   drawTrajectory(s.loop.plant, r.trajectory, dir / "trajectory.png");

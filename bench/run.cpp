@@ -15,6 +15,7 @@
 #include "bench/truth_log.hpp"
 #include "common/error.hpp"
 #include "firmware_iface/frame_log.hpp"
+#include "common/text_file.hpp"
 
 namespace hil::bench {
 namespace {
@@ -117,7 +118,7 @@ RunResult runScenario(const Scenario& s, const RunOptions& opt) {
   if (s.firmware.kind == Kind::Board && s.loop.timing != Timing::Realtime)
     throw ConfigError("timing", "a board keeps its own time: run it with timing: realtime (--realtime)");
   RunResult r;
-  if (!opt.out.empty()) std::filesystem::create_directories(opt.out);
+  if (!opt.out.empty()) createDirectories(opt.out);
   LoadedCatalogue loaded = loadCatalogue(s.catalogue);
   const fwif::Catalogue& catalogue = loaded.catalogue;
   r.dbc = loaded.dbc;

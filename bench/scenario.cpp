@@ -110,6 +110,13 @@ void Scenario::validate() const {
 }
 
 Scenario parseScenario(std::string_view yaml, const std::string& file, const std::filesystem::path& dir) {
+  // A scenario is a few KB: a larger file is the wrong one (a log, an image), and YAML would
+  // take seconds over it before saying so. An empty one is a file cut short or never written.
+  constexpr std::size_t kMaxBytes = 1u << 20;
+  if (yaml.size() > kMaxBytes)
+    throw ConfigError(Location{file}, "", std::to_string(yaml.size()) + " bytes: no scenario is over 1 MiB (the wrong file?)");
+  if (yaml.find_first_not_of(" \t\r\n") == std::string_view::npos)
+    throw ConfigError(Location{file}, "", "empty: a scenario needs at least one key ('extends: smoke.yaml' runs a shipped one)");
   Scenario s;
   const auto marks = std::make_shared<config::Marks>();
   readInto(s, std::string(yaml), file, dir, 0, marks);

@@ -2,6 +2,7 @@
 // A whole file as text, for readers that parse it at once (scenarios, campaigns, signal maps,
 // DBCs, reports). nullopt when the file cannot be opened: each caller says what it expected the
 // file to be, in its own error. Written whole or not at all: a reader never finds half a report.
+// Folders for output are made here too, with the same kind of error.
 
 #include <filesystem>
 #include <fstream>
@@ -39,6 +40,14 @@ inline void writeTextFile(const std::filesystem::path& path, std::string_view te
   const std::string why = ok ? ec.message() : "cannot write (a full disk, or no permission)";
   std::filesystem::remove(part, ec);
   throw ConfigError(path.string(), why);
+}
+
+// Creates `dir` and its parents; throws ConfigError naming the folder and why (a read-only or
+// full file system is the user's to mend, not an internal error).
+inline void createDirectories(const std::filesystem::path& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw ConfigError(dir.string(), "cannot create the folder: " + ec.message());
 }
 
 }  // namespace hil

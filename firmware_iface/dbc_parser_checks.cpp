@@ -1,5 +1,7 @@
 // DBC reader, part 3: what is checked once the whole file is read — CANdb++ long names applied,
 // every signal inside its message (or tolerated, with the reading stated), multiplexing whole.
+#include <algorithm>
+#include <cctype>
 #include <string>
 
 #include "firmware_iface/dbc_parser_impl.hpp"
@@ -20,16 +22,31 @@ std::pair<int, int> bitSpan(const Signal& s) {
   return {msb, msb + s.length - 1};
 }
 
+// A name as a BO_ or SG_ line can carry it (what the writer will write there).
+bool isDbcName(const std::string& n) {
+  if (n.empty() || std::isdigit(static_cast<unsigned char>(n[0]))) return false;
+  return std::all_of(n.begin(), n.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
+}
+
 }  // namespace
 
 // CANdb++ cuts names at 32 characters in SG_ and BO_ lines and keeps the whole name in these
-// attributes; like CANdb++ and cantools, the long name is the name.
+// attributes; like CANdb++ and cantools, the long name is the name. A long name that is no name
+// (a blank in it: found by fuzzing, tests/fuzz/regressions/dbc) is an error, not a new name that
+// no DBC line could hold.
 void Parser::applyLongNames() {
+  auto longName = [&](const std::map<std::string, AttributeValue>& attrs, const char* attr, int line,
+                      const std::string& what) -> const std::string* {
+    const std::string* n = stringAttribute(attrs, attr);
+    if (n == nullptr || n->empty()) return nullptr;
+    if (!isDbcName(*n)) fail(line, 1, what + ": its " + attr + " '" + *n + "' is not a name a DBC line can hold");
+    return n;
+  };
   for (Message& m : dbc_.messages) {
-    if (const std::string* n = stringAttribute(m.attributes, "SystemMessageLongSymbol"); n && !n->empty()) m.name = *n;
+    if (const std::string* n = longName(m.attributes, "SystemMessageLongSymbol", m.line, "message " + m.name)) m.name = *n;
     std::map<std::string, std::string> renamed;
     for (Signal& s : m.signals)
-      if (const std::string* n = stringAttribute(s.attributes, "SystemSignalLongSymbol"); n && !n->empty())
+      if (const std::string* n = longName(s.attributes, "SystemSignalLongSymbol", s.line, "signal " + m.name + "." + s.name))
         renamed[s.name] = *n, s.name = *n;
     for (Signal& s : m.signals)
       if (const auto it = renamed.find(s.mux_switch); it != renamed.end()) s.mux_switch = it->second;

@@ -100,6 +100,12 @@ void Parser::parseAttributeDef(const Token& kw) {
     fail(kind, "unknown attribute type '" + kind.text + "'");
   }
   endStatement(kw);
+  for (AttributeDef& earlier : dbc_.attribute_defs)
+    if (earlier.name == d.name) {  // a file merged by hand (found by fuzzing)
+      tolerate(kw, "attribute-defined-twice", "BA_DEF_ \"" + d.name + "\" again; this definition replaces the earlier one");
+      earlier = std::move(d);
+      return;
+    }
   dbc_.attribute_defs.push_back(std::move(d));
 }
 

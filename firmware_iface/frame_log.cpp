@@ -76,6 +76,9 @@ static bool parseLine(std::string_view t, LoggedFrame& out) {
   const auto close = t.find(')');
   const auto dot = t.find('.');
   if (close == std::string_view::npos || dot == std::string_view::npos || dot > close || close - dot != 7) return false;
+  // Digits only: from_chars would take "-45677" as a fraction (a negative time; found by fuzzing).
+  const auto digits = [](std::string_view d) { return !d.empty() && d.find_first_not_of("0123456789") == std::string_view::npos; };
+  if (!digits(t.substr(1, dot - 1)) || !digits(t.substr(dot + 1, close - dot - 1))) return false;
   long long sec = 0, usec = 0;
   const auto r1 = std::from_chars(t.data() + 1, t.data() + dot, sec);
   const auto r2 = std::from_chars(t.data() + dot + 1, t.data() + close, usec);

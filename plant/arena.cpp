@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include <Eigen/Geometry>
 #include <box2d/b2_body.h>
 #include <box2d/b2_circle_shape.h>
 #include <box2d/b2_fixture.h>
@@ -41,6 +42,13 @@ void ArenaDef::validate(const std::string& at) const {
     if (!contains(obstacles[i].position, 0.0))
       throw ConfigError(where + ".position", "outside the arena");
   }
+}
+
+double ObstacleDef::clearance(const Eigen::Vector2d& p) const {
+  if (shape == Shape::Circle) return std::max(0.0, (p - position).norm() - radius);
+  const Eigen::Vector2d local = Eigen::Rotation2Dd(-angle) * (p - position);  // in the box's frame
+  const Eigen::Vector2d outside = (local.cwiseAbs() - half_extents).cwiseMax(0.0);
+  return outside.norm();
 }
 
 bool ArenaDef::contains(const Eigen::Vector2d& p, double margin) const {

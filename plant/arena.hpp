@@ -33,6 +33,8 @@ struct ObstacleDef {
   }
 
   void validate(const std::string& at) const;
+  // m from the obstacle's surface to `p`; 0 inside it.
+  double clearance(const Eigen::Vector2d& p) const;
 };
 
 struct ArenaDef {

@@ -1,5 +1,7 @@
 #include "plant/plant_def.hpp"
 
+#include <cmath>
+
 #include "common/error.hpp"
 
 namespace hil::plant {
@@ -15,8 +17,16 @@ void PlantDef::validate(const std::string& at) const {
   serve.validate(v.path("serve"));
   v.check(balls.size() + static_cast<std::size_t>(scatter.count) <= static_cast<std::size_t>(kMaxBalls), "balls",
           "at most 1000 balls, listed and scattered together");
+  // What Box2D would start inside a static body: pushed out at once, or stuck for good.
+  const double robot_reach = 0.5 * std::hypot(chassis.length, chassis.width) + std::abs(chassis.footprint_offset);
+  for (std::size_t k = 0; k < arena.obstacles.size(); ++k)
+    if (arena.obstacles[k].clearance(start.position) < robot_reach)
+      throw ConfigError(v.path("arena.obstacles") + "[" + std::to_string(k) + "]", "overlaps the robot at its start pose");
   for (std::size_t i = 0; i < balls.size(); ++i) {
     const std::string where = v.path("balls") + "[" + std::to_string(i) + "]";
+    for (std::size_t k = 0; k < arena.obstacles.size(); ++k)
+      if (arena.obstacles[k].clearance(balls[i].position) < ball.radius)
+        throw ConfigError(where + ".position", "overlaps arena.obstacles[" + std::to_string(k) + "]");
     if (!arena.contains(balls[i].position, ball.radius))
       throw ConfigError(where + ".position", "outside the arena");
     if (!balls[i].velocity.allFinite() || balls[i].velocity.norm() > 100.0)

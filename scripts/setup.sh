@@ -11,6 +11,8 @@ packages=(
   python3-can python3-serial python3-nmea2 socat tshark can-utils nodejs gpsd gpsd-clients
   # the STM32F4 firmware (firmware/targets/stm32f4) and its self-test under QEMU's netduinoplus2
   gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm
+  # the fuzz targets (scripts/fuzz.sh): libFuzzer and the sanitizers' runtime are clang's
+  clang libclang-rt-14-dev
   # the SocketCAN VM (scripts/vcan-vm): QEMU, a static busybox, xz for the kernel image
   qemu-system-x86 busybox-static xz-utils
 )

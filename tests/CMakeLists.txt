@@ -182,7 +182,8 @@ hil_add_test(hil_firmware_tests
   LABELS firmware)
 
 hil_add_test(hil_bench_tests
-  SOURCES bench/checks_test.cpp bench/closed_loop_test.cpp bench/delivery_test.cpp bench/estimator_test.cpp bench/map_check_test.cpp
+  SOURCES bench/checks_test.cpp bench/closed_loop_test.cpp bench/delivery_test.cpp bench/estimator_test.cpp bench/hostile_firmware_test.cpp
+          bench/map_check_test.cpp
           bench/nmea_test.cpp bench/oracle_checks_test.cpp bench/realtime_test.cpp bench/recheck_test.cpp bench/run_report_test.cpp bench/run_test.cpp
           bench/scenario_test.cpp
   DEPS hil::bench hil::firmware_link
@@ -241,6 +242,20 @@ endif()
 add_test(NAME ScenarioDocKeyTablesMatchTheDescribeLists
   COMMAND hil_config_doc --check ${PROJECT_SOURCE_DIR}/docs/scenario.md)
 set_tests_properties(ScenarioDocKeyTablesMatchTheDescribeLists PROPERTIES LABELS "bench;docs")
+# RELIABILITY.md lists, by category, every test of a fault or a bad input there is (issue 17).
+add_test(NAME ReliabilityDocListsEveryCaseTheTestsHave
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/reliability.py --check ${PROJECT_SOURCE_DIR}/RELIABILITY.md
+          --build ${PROJECT_BINARY_DIR})
+set_tests_properties(ReliabilityDocListsEveryCaseTheTestsHave PROPERTIES LABELS docs)
+
+add_test(NAME AFullDiskOrAReadOnlyOutEndsTheRunWithAClearErrorAndNoHalfWrittenReport
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench/full_disk.sh $<TARGET_FILE:hilbench> ${PROJECT_SOURCE_DIR})
+set_tests_properties(AFullDiskOrAReadOnlyOutEndsTheRunWithAClearErrorAndNoHalfWrittenReport PROPERTIES
+  LABELS bench SKIP_RETURN_CODE 77)
+
+add_test(NAME ACampaignInterruptedWhileItsWorkersWaitForTheirFirmwareLeavesNothingBehind
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench/campaign_interrupt.sh $<TARGET_FILE:hilbench>)
+set_tests_properties(ACampaignInterruptedWhileItsWorkersWaitForTheirFirmwareLeavesNothingBehind PROPERTIES LABELS campaign TIMEOUT 60)
 
 add_test(NAME HilbenchCommandLineReportsAndExitStatuses
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench/cli_test.sh $<TARGET_FILE:hilbench> ${PROJECT_SOURCE_DIR}
@@ -293,3 +308,6 @@ if(HIL_MUTATION_SUITE)
   set_tests_properties(MutationSuiteScore PROPERTIES
     LABELS "mutation;mutation_suite" TIMEOUT 3300 RESOURCE_LOCK mutation_workers)
 endif()
+
+# Fuzz targets: replayed over their seeds and regression inputs here; fuzzed by scripts/fuzz.sh.
+add_subdirectory(fuzz)

@@ -33,8 +33,11 @@ void PoseEstimator::onEncoders(std::int32_t left, std::int32_t right, std::uint6
     const auto dr = static_cast<std::int32_t>(static_cast<std::uint32_t>(right) - static_cast<std::uint32_t>(last_right_));
     const float metres_per_count = 2.0f * kPi * drive_.wheel_radius / static_cast<float>(drive_.counts_per_rev);
     const float dt = static_cast<float>(samplingInterval(now_us - last_encoder_us_)) * 1e-6f;
-    speed_ = 0.5f * static_cast<float>(dl + dr) * metres_per_count / dt;
-    encoder_yaw_rate_ = static_cast<float>(dr - dl) * metres_per_count / dt / drive_.track_width;
+    // Summed as floats: a counter that jumps (a glitch, a reset) must not overflow an int32
+    // (found by fuzzing); below 2^24 counts both sums are exact and give the same speed.
+    const float l = static_cast<float>(dl), r = static_cast<float>(dr);
+    speed_ = 0.5f * (l + r) * metres_per_count / dt;
+    encoder_yaw_rate_ = (r - l) * metres_per_count / dt / drive_.track_width;
     new_speed_ = true;
   }
   have_encoders_ = true;

@@ -109,6 +109,29 @@ TEST(CampaignRun, ResumesAfterBeingKilledAndRecordsEveryRunExactlyOnce) {
   EXPECT_EQ(table(db), table(whole / "campaign.db"));
 }
 
+// Killed at moments spread over its work — starting workers, waiting for them, writing a run to
+// the database, writing reports — and resumed each time: in the end every run is recorded once,
+// with the figures of a campaign that was never killed.
+TEST(CampaignRun, KilledAgainAndAgainAtAnyMomentItStillRecordsEveryRunExactlyOnce) {
+  const auto d = fresh("kill_often");
+  const auto db = d / "campaign.db";
+  int kills = 0;
+  for (int delay_ms = 100; delay_ms <= 1500; delay_ms += 70) {
+    ChildProcess c({HILBENCH, "campaign", kCampaign, "--out", d.string(), "--jobs", "2", "--quiet"});
+    std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
+    c.signal(SIGKILL);
+    if (c.wait(10s) == 128 + SIGKILL) ++kills;
+    if (std::filesystem::exists(db) && CampaignDb(db).finishedIds().size() == 8) break;
+  }
+  EXPECT_GE(kills, 3);
+  ASSERT_EQ(hilbench({"campaign", kCampaign, "--out", d.string(), "--jobs", "2", "--quiet"}), 0);
+  const auto runs = CampaignDb(db).all();
+  ASSERT_EQ(runs.size(), 8u);
+  const auto whole = fresh("kill_often_ref");
+  ASSERT_EQ(hilbench({"campaign", kCampaign, "--out", whole.string(), "--quiet"}), 0);
+  EXPECT_EQ(table(db), table(whole / "campaign.db"));
+}
+
 TEST(CampaignRun, ASecondCampaignOnTheSameFolderIsRefusedWhileTheFirstRuns) {
   const auto d = fresh("locked");
   ChildProcess first({HILBENCH, "campaign", kCampaign, "--out", d.string(), "--jobs", "1", "--quiet"});

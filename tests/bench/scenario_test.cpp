@@ -97,8 +97,41 @@ TEST(Scenario, RefusesPhysicallyImpossibleWorldsWhereTheyAreWritten) {
       {"plant:\n  balls: [[1, 1], [1.01, 1]]\n", "plant.balls[1].position: overlaps balls[0]"},
       {"plant:\n  arena: {obstacles: [{box: [1, 1], half_extents: [1e308, 1]}]}\n", "half_extents: must be in (0, 500] m"},
       {"firmware: reference\nlink: bogus://x\n", "link: the in-process reference firmware has no link"},
+      {"plant:\n  arena: {obstacles: [{box: [0, 0.1], half_extents: [0.3, 0.3]}]}\n",
+       "s.yaml:2:23: plant.arena.obstacles[0]: overlaps the robot at its start pose"},
+      {"plant:\n  arena: {obstacles: [{circle: [2, 2], radius: 0.1}]}\n  balls: [[2.05, 2]]\n",
+       "plant.balls[0].position: overlaps arena.obstacles[0]"},
+      {"plant:\n  arena: {size: [0, 10]}\n", "plant.arena.size_x: must be in [1, 1000] m"},
+      {"plant:\n  arena: {size: [1e6, 10]}\n", "plant.arena.size_x: must be in [1, 1000] m"},
+      {"plant:\n  chassis: {mass: .nan}\n", "plant.chassis.mass"},
+      {"plant:\n  chassis: {length: -0.4}\n", "plant.chassis.length"},
+      {"duration: -5 s\n", "duration"},
+      {"duration: 0 s\n", "duration"},
   };
   for (const auto& [yaml, message] : cases) EXPECT_NE(errorOf(yaml).find(message), std::string::npos) << yaml << " -> " << errorOf(yaml);
+}
+
+TEST(Scenario, RefusesFilesThatAreNoScenarioNamingTheFile) {
+  EXPECT_NE(errorOf("").find("s.yaml: empty"), std::string::npos) << errorOf("");
+  EXPECT_NE(errorOf("\n  \n").find("s.yaml: empty"), std::string::npos);
+  EXPECT_NE(errorOf(std::string("\x7f""ELF\x02\x01\x01\0\0\0", 10)).find("s.yaml"), std::string::npos);
+  EXPECT_NE(errorOf("- seed: 1\n- duration: 5 s\n").find("s.yaml:1:1: (top level): expected a map of keys"), std::string::npos)
+      << errorOf("- seed: 1\n");
+  const std::string big(50u << 20, 'a');  // 50 MB: refused before YAML spends seconds on it
+  EXPECT_NE(errorOf(big).find("s.yaml: 52428800 bytes: no scenario is over 1 MiB"), std::string::npos);
+}
+
+TEST(Scenario, AnExtendsCycleIsRefusedNamingTheFileThatCloses) {
+  const auto dir = std::filesystem::temp_directory_path() / "hil_scenario_cycle";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "a.yaml") << "extends: b.yaml\n";
+  std::ofstream(dir / "b.yaml") << "extends: a.yaml\n";
+  try {
+    parseScenario("extends: a.yaml\n", "s.yaml", dir);
+    FAIL() << "a cycle of extends was read";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("levels of 'extends' (a cycle?)"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Scenario, ExtendsAnotherFileAndOverridesItKeyByKey) {

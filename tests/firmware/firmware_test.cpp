@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <cstring>
-#include <deque>
 #include <map>
 #include <vector>
 
@@ -11,30 +10,12 @@
 #include "firmware/core/lockstep.hpp"
 #include "firmware/core/run_loops.hpp"
 #include "firmware/core/stereo_locator.hpp"
+#include "tests/firmware/queue_hal.hpp"
 
 namespace fw {
 namespace {
 
-// A HAL over two in-memory queues: what a board's CAN peripheral would hold.
-struct QueueHal final : Hal {
-  std::deque<Frame> rx;
-  std::vector<Frame> tx;
-  std::uint32_t clock_ns = 0;
-  std::uint64_t now_us = 0;  // the target's own clock (free-running)
-  std::uint64_t micros() override { return now_us; }
-  bool receive(Frame& out) override {
-    if (rx.empty()) return false;
-    out = rx.front();
-    rx.pop_front();
-    return true;
-  }
-  bool transmit(const Frame& f) override {
-    tx.push_back(f);
-    return true;
-  }
-  std::uint32_t cycles() override { return clock_ns += 1500; }  // each read: 1.5 µs later
-  std::uint32_t cyclesPerMicrosecond() override { return 1000; }
-};
+using fakes::QueueHal;
 
 Frame sync(std::uint64_t t) { return msg::pack(msg::Sync{.time_us = t}); }
 Frame mark(std::uint64_t t) { return msg::pack(msg::TimeMark{.time_us = t}); }

@@ -1,5 +1,7 @@
 #include "firmware_iface/dbc_parser.hpp"
 
+#include <cctype>
+
 #include <gtest/gtest.h>
 
 #include "firmware_iface/catalogue.hpp"
@@ -132,7 +134,18 @@ INSTANTIATE_TEST_SUITE_P(
         Bad{"BO_ 100 A: 8 ECU\nBO_TX_BU_ 100 : ECU\n", 2, 1, "without its closing ';'", true},
         Bad{"BA_DEF_ BO_ \"GenMsgCycleTime\" INT -100 10000;\nBO_ 100 A: 8 ECU\nBA_ \"GenMsgCycleTime\" BO_ 100 -5;\n", 2, 1,
             "GenMsgCycleTime -5 ms", true},
-        Bad{"BO_ 100 A: 8 ECU\n SG_ A M : 0|8@1+ (1,0) [0|1] \"\" X\nSG_MUL_VAL_ 100 A A 1-1;\n", 2, 1, "cycle"}));
+        Bad{"BO_ 100 A: 8 ECU\n SG_ A M : 0|8@1+ (1,0) [0|1] \"\" X\nSG_MUL_VAL_ 100 A A 1-1;\n", 2, 1, "cycle"}),
+    // Named by the reason ("Cases/…/RunsPastTheEnd_4"): the same names in every build.
+    [](const ::testing::TestParamInfo<Bad>& param) {
+      std::string name;
+      bool word_start = true;
+      for (const char* c = param.param.reason; *c != '\0'; ++c) {
+        const bool alnum = std::isalnum(static_cast<unsigned char>(*c)) != 0;
+        if (alnum) name += word_start ? static_cast<char>(std::toupper(static_cast<unsigned char>(*c))) : *c;
+        word_start = !alnum;
+      }
+      return name + "_" + std::to_string(param.index);
+    });
 
 TEST(DbcParser, DropsCanDbsIndependentSignalsMessageAndReadsAByteOrderMark) {
   const Dbc dbc = parseDbc("\xEF\xBB\xBF" "BO_ 3221225472 VECTOR__INDEPENDENT_SIG_MSG: 0 Vector__XXX\n"

@@ -9,7 +9,9 @@ build=$1
 out=$(mktemp -d)
 # A large receive buffer (SO_RCVBUFFORCE as root): on a loaded host the VM's candump falls
 # behind the bench, and the kernel would drop what its default 208 KiB buffer cannot hold.
-candump -L -r 33554432 vcan0 > "$out/candump.log" &
+# -d: candump says when the kernel dropped frames for it anyway; that capture then cannot judge
+# the bench (a lost frame is the capture's, not the bench's), and the test skips saying so.
+candump -L -d -r 33554432 vcan0 > "$out/candump.log" &
 dump=$!
 sleep 0.5
 "$build/tools/hilbench" run bench/scenarios/smoke.yaml --duration "15 s" --quiet --out "$out/run" \
@@ -18,6 +20,10 @@ rc=$?
 sleep 0.5
 kill "$dump"
 wait "$dump" 2>/dev/null
+if grep -q "DROPCOUNT" "$out/candump.log"; then
+  echo "SKIP: candump's socket dropped frames on this loaded machine ($(grep DROPCOUNT "$out/candump.log" | tail -1)): the capture cannot judge the bench"
+  exit 77
+fi
 python3 - "$out" "$rc" <<'PY'
 import json, sys
 out, rc = sys.argv[1], int(sys.argv[2])

@@ -52,6 +52,7 @@ bool SlcanDecoder::parse(fw::Frame& out) const {
   if (len_ < 1 + id_digits + 1 || !hexValue(line_ + 1, id_digits, id) || !hexValue(line_ + 1 + id_digits, 1, dlc) || dlc > 8)
     return false;
   if (len_ != 1 + id_digits + 1 + 2 * static_cast<int>(dlc)) return false;
+  if (id > (extended ? 0x1FFFFFFFu : 0x7FFu)) return false;  // no bus carries it (found by fuzzing)
   out = fw::Frame{};
   out.id = id;
   out.extended = extended;
