@@ -171,7 +171,7 @@ RunResult runScenario(const Scenario& s, const RunOptions& opt) {
   r.link_stats = firmware.link().stats();
   const bool interrupted = interrupt.endsRun() && !standby.endsRun();
   r.verdict = loopVerdict(end, interrupted, s, r.reached, firmware.link(), loop.lockstep(), r.reason);
-  if (end == LoopEnd::FirmwareGone || end == LoopEnd::FirmwareHang)
+  if (end == LoopEnd::FirmwareGone || end == LoopEnd::FirmwareHang || end == LoopEnd::LinkError)
     if (const std::string note = firmware.exitNote(); !note.empty()) r.reason += "; " + note;
   const bool failed_firmware = end != LoopEnd::Reached && end != LoopEnd::Ended;
   for (auto& c : checks) r.checks.push_back(c->finish(loop.plant().now(), failed_firmware));

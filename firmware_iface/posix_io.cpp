@@ -48,10 +48,18 @@ IoStatus writeAll(int fd, bool socket, std::string_view bytes, std::chrono::mill
     }
     if (n < 0 && errno != EAGAIN && errno != EINTR) {
       last_errno = errno;
-      return errno == EIO ? IoStatus::Closed : IoStatus::Error;
+      // The peer went away: a pty's other side closed (EIO), a socket's peer exited (EPIPE,
+      // ECONNRESET) — QEMU after a guest fault, before its EOF is read.
+      return errno == EIO || errno == EPIPE || errno == ECONNRESET ? IoStatus::Closed : IoStatus::Error;
     }
     const auto left = timeLeft(deadline);
-    if (left.count() <= 0 || waitFor(fd, true, left) == Wait::Timeout) return IoStatus::Timeout;
+    if (left.count() <= 0) return IoStatus::Timeout;
+    const Wait w = waitFor(fd, true, left);
+    if (w == Wait::Timeout) return IoStatus::Timeout;
+    if (w == Wait::Hangup) {  // a pty whose other side closed takes writes until it is full, then hangs up
+      last_errno = EIO;
+      return IoStatus::Closed;
+    }
   }
   return IoStatus::Ok;
 }

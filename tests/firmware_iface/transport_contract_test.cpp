@@ -217,6 +217,17 @@ TEST_P(TransportContract, ReportsClosedOnceThePeerGoesAway) {
   EXPECT_NE(link_.b->send(frameNo(6)), IoStatus::Ok);
 }
 
+// Sending first, before reading the hang-up (a guest that faulted while the bench was writing):
+// the link says Closed, as on receive — not an error of the link itself.
+TEST_P(TransportContract, ASendAfterThePeerWentAwayIsClosedNotALinkError) {
+  if (!link_.peer_can_leave) GTEST_SKIP() << "a CAN bus has no peer to hang up";
+  link_.a.reset();
+  IoStatus s = IoStatus::Ok;
+  const auto deadline = std::chrono::steady_clock::now() + 2s;
+  while (s == IoStatus::Ok && std::chrono::steady_clock::now() < deadline) s = link_.b->send(frameNo(7));
+  EXPECT_EQ(s, IoStatus::Closed);
+}
+
 TEST_P(TransportContract, CountsGarbageAndKeepsWorking) {
   if (!link_.inject_garbage) GTEST_SKIP() << "this link carries only well-formed frames";
   link_.inject_garbage();
