@@ -8,12 +8,12 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <set>
-
-#include <cstdlib>
-#include <cstring>
 #include <stdexcept>
 #include <thread>
 
@@ -31,23 +31,11 @@ std::set<pid_t>& spawned() {
   return pids;
 }
 
-// The children of this process that it did not spawn, read from /proc ("pid (comm) S ppid …").
+// The children of this process that it did not spawn.
 std::vector<pid_t> adoptedChildren() {
   std::vector<pid_t> out;
-  std::error_code ec;
-  for (const auto& e : std::filesystem::directory_iterator("/proc", ec)) {
-    const std::string name = e.path().filename();
-    if (name.empty() || name.find_first_not_of("0123456789") != std::string::npos) continue;
-    std::ifstream stat(e.path() / "stat");
-    std::string line;
-    if (!std::getline(stat, line)) continue;
-    const std::size_t close = line.rfind(')');
-    int ppid = 0;
-    char state = 0;
-    if (close == std::string::npos || std::sscanf(line.c_str() + close + 1, " %c %d", &state, &ppid) != 2) continue;
-    const pid_t pid = std::stoi(name);
-    if (ppid == ::getpid() && !spawned().contains(pid)) out.push_back(pid);
-  }
+  for (const ChildEntry& c : childrenOfThisProcess())
+    if (!spawned().contains(c.pid)) out.push_back(c.pid);
   return out;
 }
 
@@ -160,6 +148,24 @@ int ChildProcess::wait(std::chrono::milliseconds timeout) {
     if (std::chrono::steady_clock::now() >= deadline) return -1;
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
+}
+
+std::vector<ChildEntry> childrenOfThisProcess() {
+  std::vector<ChildEntry> out;
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator("/proc", ec)) {
+    const std::string name = e.path().filename();
+    if (name.empty() || name.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::ifstream stat(e.path() / "stat");
+    std::string line;
+    if (!std::getline(stat, line)) continue;
+    const std::size_t close = line.rfind(')');  // "pid (comm) state ppid …"; comm may hold spaces
+    int ppid = 0;
+    char state = 0;
+    if (close == std::string::npos || std::sscanf(line.c_str() + close + 1, " %c %d", &state, &ppid) != 2) continue;
+    if (ppid == ::getpid()) out.push_back({static_cast<pid_t>(std::stoi(name)), state});
+  }
+  return out;
 }
 
 std::string ChildProcess::howItEnded() const {

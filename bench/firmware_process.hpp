@@ -45,6 +45,13 @@ class ChildProcess {
   int signal_ = 0;  // the signal that killed it; 0: it exited
 };
 
+// A child of this process as /proc tells it: its pid and state ('Z': a zombie, not yet reaped).
+struct ChildEntry {
+  pid_t pid;
+  char state;
+};
+std::vector<ChildEntry> childrenOfThisProcess();
+
 // The program `name` would run as: itself when it has a '/', else the first match in PATH.
 std::string findProgram(const std::string& name);
 

@@ -14,8 +14,8 @@
 #include "bench/taps/progress_tap.hpp"
 #include "bench/truth_log.hpp"
 #include "common/error.hpp"
-#include "firmware_iface/frame_log.hpp"
 #include "common/text_file.hpp"
+#include "firmware_iface/frame_log.hpp"
 
 namespace hil::bench {
 namespace {

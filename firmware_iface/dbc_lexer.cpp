@@ -41,8 +41,8 @@ Token DbcLexer::next() {
   return scan();
 }
 
-static bool identStart(char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_'; }
-static bool identChar(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
+bool identStart(char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_'; }
+bool identChar(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
 static bool digit(char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; }
 
 Token DbcLexer::scan() {

@@ -7,6 +7,10 @@
 
 namespace hil::fwif::detail {
 
+// The characters of a DBC identifier: a letter or '_' first, then letters, digits or '_'.
+bool identStart(char c);
+bool identChar(char c);
+
 struct Token {
   enum class Kind { Ident, Number, String, Punct, End, Error };
   Kind kind = Kind::End;

@@ -1,7 +1,6 @@
 // DBC reader, part 3: what is checked once the whole file is read — CANdb++ long names applied,
 // every signal inside its message (or tolerated, with the reading stated), multiplexing whole.
 #include <algorithm>
-#include <cctype>
 #include <string>
 
 #include "firmware_iface/dbc_parser_impl.hpp"
@@ -22,11 +21,8 @@ std::pair<int, int> bitSpan(const Signal& s) {
   return {msb, msb + s.length - 1};
 }
 
-// A name as a BO_ or SG_ line can carry it (what the writer will write there).
-bool isDbcName(const std::string& n) {
-  if (n.empty() || std::isdigit(static_cast<unsigned char>(n[0]))) return false;
-  return std::all_of(n.begin(), n.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
-}
+// A name as a BO_ or SG_ line can carry it (what the writer will write there): the lexer's identifier.
+bool isDbcName(const std::string& n) { return !n.empty() && identStart(n[0]) && std::all_of(n.begin(), n.end(), identChar); }
 
 }  // namespace
 

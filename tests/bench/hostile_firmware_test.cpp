@@ -10,7 +10,6 @@
 
 #include <chrono>
 #include <filesystem>
-#include <fstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -41,18 +40,8 @@ std::vector<int> livingChildren(std::chrono::milliseconds grace = 2000ms) {
     while (::waitpid(-1, nullptr, WNOHANG) > 0) {
     }
     alive.clear();
-    for (const auto& e : std::filesystem::directory_iterator("/proc")) {
-      const std::string name = e.path().filename();
-      if (name.find_first_not_of("0123456789") != std::string::npos) continue;
-      std::ifstream stat(e.path() / "stat");
-      std::string line;
-      if (!std::getline(stat, line)) continue;
-      const std::size_t close = line.rfind(')');  // "pid (comm) state ppid …"; comm may hold spaces
-      char state = 0;
-      int ppid = 0;
-      if (close == std::string::npos || std::sscanf(line.c_str() + close + 1, " %c %d", &state, &ppid) != 2) continue;
-      if (ppid == ::getpid() && state != 'Z') alive.push_back(std::stoi(name));
-    }
+    for (const ChildEntry& c : childrenOfThisProcess())
+      if (c.state != 'Z') alive.push_back(c.pid);
     if (alive.empty()) return alive;
     std::this_thread::sleep_for(20ms);
   } while (std::chrono::steady_clock::now() < deadline);
