@@ -8,6 +8,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -66,17 +67,29 @@ class InheritedFileLimit {
   sighandler_t old_handler_ = SIG_DFL;
 };
 
+// A read-write file in the temporary folder that has no name, so that nothing is left behind
+// however this process ends (a SIGKILLed worker left one per run before). Throws when there is none.
+int unnamedTemporaryFile() {
+  const std::string dir = std::filesystem::temp_directory_path().string();
+  int fd = ::open(dir.c_str(), O_TMPFILE | O_RDWR | O_CLOEXEC, 0600);
+  if (fd >= 0) return fd;
+  std::string path = dir + "/hil_child_XXXXXX";  // a file system without O_TMPFILE: named, then unlinked
+  fd = ::mkostemp(path.data(), O_CLOEXEC);
+  if (fd < 0) throw std::runtime_error("cannot create a file for a program's output in " + dir + ": " + std::strerror(errno));
+  ::unlink(path.c_str());
+  return fd;
+}
+
 }  // namespace
 
 ChildProcess::ChildProcess(const std::vector<std::string>& argv, std::string stderr_path, std::uint64_t max_file_bytes) {
   if (argv.empty()) throw std::runtime_error("no program to start");
-  own_err_file_ = stderr_path.empty();
-  err_path_ = own_err_file_ ? "/tmp/hil_child_" + std::to_string(::getpid()) + "_" +
-                                  std::to_string(reinterpret_cast<std::uintptr_t>(this)) + ".err"
-                            : std::move(stderr_path);
+  err_path_ = std::move(stderr_path);
+  if (err_path_.empty()) err_fd_ = unnamedTemporaryFile();
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 2, err_path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  if (err_fd_ >= 0) posix_spawn_file_actions_adddup2(&actions, err_fd_, 2);
+  else posix_spawn_file_actions_addopen(&actions, 2, err_path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   posix_spawn_file_actions_adddup2(&actions, 2, 1);  // its stdout too: the bench's stdout is the report
   posix_spawnattr_t attr;
   posix_spawnattr_init(&attr);
@@ -92,7 +105,10 @@ ChildProcess::ChildProcess(const std::vector<std::string>& argv, std::string std
   }
   posix_spawn_file_actions_destroy(&actions);
   posix_spawnattr_destroy(&attr);
-  if (rc != 0) throw std::runtime_error("cannot start '" + argv[0] + "': " + std::strerror(rc));
+  if (rc != 0) {
+    if (err_fd_ >= 0) ::close(err_fd_);  // no destructor runs for an object whose constructor threw
+    throw std::runtime_error("cannot start '" + argv[0] + "': " + std::strerror(rc));
+  }
   // A firmware's descendant that leaves its process group (setsid, a daemon) is reparented to
   // this process instead of init, so that it can still be found and stopped with the run.
   ::prctl(PR_SET_CHILD_SUBREAPER, 1);
@@ -113,7 +129,7 @@ ChildProcess::~ChildProcess() {
     ::kill(orphan, SIGKILL);
     ::waitpid(orphan, nullptr, 0);
   }
-  if (own_err_file_) ::unlink(err_path_.c_str());
+  if (err_fd_ >= 0) ::close(err_fd_);
 }
 
 bool ChildProcess::running() { return !reaped_ && wait(std::chrono::milliseconds(0)) < 0; }
@@ -173,7 +189,18 @@ std::string ChildProcess::howItEnded() const {
   return "exited with status " + std::to_string(status_);
 }
 
-std::string ChildProcess::stderrText() const { return readTextFile(err_path_).value_or(""); }
+std::string ChildProcess::stderrText() const {
+  if (err_fd_ < 0) return readTextFile(err_path_).value_or("");
+  std::string text;
+  char buf[65536];
+  for (off_t at = 0;;) {
+    const ssize_t n = ::pread(err_fd_, buf, sizeof buf, at);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return text;
+    text.append(buf, static_cast<std::size_t>(n));
+    at += n;
+  }
+}
 
 }  // namespace hil::bench
 

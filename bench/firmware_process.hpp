@@ -19,8 +19,8 @@ inline constexpr std::uint64_t kFirmwareOutputLimit = 64u << 20;
 
 class ChildProcess {
  public:
-  // Throws std::runtime_error when the program cannot be started. `stderr_path` empty: a
-  // temporary file, removed with the object. `max_file_bytes` > 0 caps every file the program
+  // Throws std::runtime_error when the program cannot be started. `stderr_path` empty: an
+  // unnamed temporary file (O_TMPFILE, or unlinked at once), which nothing can leave behind. `max_file_bytes` > 0 caps every file the program
   // writes, its captured output included (RLIMIT_FSIZE, with SIGXFSZ ignored: a write past it
   // fails with EFBIG instead of killing it), so a firmware printing in a loop cannot fill the disk.
   explicit ChildProcess(const std::vector<std::string>& argv, std::string stderr_path = "", std::uint64_t max_file_bytes = 0);
@@ -39,8 +39,8 @@ class ChildProcess {
  private:
   pid_t pid_ = -1;
   bool reaped_ = false;
-  std::string err_path_;
-  bool own_err_file_ = true;
+  std::string err_path_;  // empty: the output goes to err_fd_, an unnamed temporary file
+  int err_fd_ = -1;
   int status_ = -1;
   int signal_ = 0;  // the signal that killed it; 0: it exited
 };

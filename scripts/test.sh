@@ -22,6 +22,16 @@ esac
 
 bash scripts/setup.sh
 
+# A disk that fills mid-suite fails tests far from the cause (a CI run once failed a sweep and a
+# build that way): say up front how much room there is. A whole .ci/run needs about 8 GB: the
+# three build trees and, at its peak, about 1 GB of run outputs in the temporary folder.
+for dir in . "${TMPDIR:-/tmp}"; do
+  free_kb=$(df -Pk "$dir" | awk 'NR == 2 {print $4}')
+  if [ "$free_kb" -lt $((8 << 20)) ]; then
+    echo "test.sh: WARNING: only $((free_kb >> 20)) GB free in $(cd "$dir" && pwd); the whole CI needs about 8 GB" >&2
+  fi
+done
+
 jobs=$(nproc)
 sanitize_skip="realtime|mutation|sweep"
 case $mode in

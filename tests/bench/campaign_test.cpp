@@ -13,6 +13,7 @@
 #include "bench/campaign_report.hpp"
 #include "bench/firmware_process.hpp"
 #include "common/error.hpp"
+#include "tests/scratch_dir.hpp"
 
 namespace hil::bench {
 namespace {
@@ -21,12 +22,7 @@ using namespace std::chrono_literals;
 
 const std::string kCampaign = HIL_SOURCE_DIR "/fault_injection/campaigns/smoke_campaign.yaml";
 
-std::filesystem::path fresh(const std::string& name) {
-  const auto d = std::filesystem::temp_directory_path() / ("hil_campaign_test_" + std::to_string(::getpid())) / name;
-  std::filesystem::remove_all(d);
-  std::filesystem::create_directories(d);
-  return d;
-}
+std::filesystem::path fresh(const std::string& name) { return test_support::scratchDir("campaign_test", name); }
 
 int hilbench(std::vector<std::string> args) {
   args.insert(args.begin(), HILBENCH);

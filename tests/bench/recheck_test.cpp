@@ -15,7 +15,7 @@
 namespace hil::bench {
 namespace {
 
-std::filesystem::path outDir(const std::string& name) { return run_helpers::outDir("hil_recheck_test", name); }
+std::filesystem::path outDir(const std::string& name) { return run_helpers::outDir("recheck_test", name); }
 
 using run_helpers::check;
 using run_helpers::scripted;
@@ -150,7 +150,8 @@ TEST(Recheck, ACandumpCaptureOfOneBusIsSplitByTheCatalogueAndTimedFromItsFirstFr
 }
 
 TEST(Recheck, ATruthLogThatIsCutShortOrNotOneNamesTheFileAndTheByte) {
-  const Scenario s = shipped("smoke.yaml");
+  Scenario s = shipped("smoke.yaml");
+  s.duration = SimTime::s(20);  // a short run; below, a whole smoke.yaml is the longer one
   const auto out = outDir("bad_truth");
   runTo(s, out);
   const std::string bytes = readTextFile(out / "truth.bin").value();
@@ -171,7 +172,7 @@ TEST(Recheck, ATruthLogThatIsCutShortOrNotOneNamesTheFileAndTheByte) {
   wrong_tag[12] = 'X';  // the first record's tag
   expectError(wrong_tag, "bad.bin: byte 13: unknown record tag");
   // Another run's truth: the frames of the longer run outlast its stops.
-  Scenario longer = shipped("paper_16_balls.yaml");
+  const Scenario longer = shipped("smoke.yaml");
   const auto other = outDir("bad_truth_other");
   runTo(longer, other);
   try {

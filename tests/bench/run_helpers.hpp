@@ -3,8 +3,6 @@
 // file name, smoke.yaml against the scripted firmware (tests/bench/scripted_firmware.cpp), a
 // fresh output folder per test process, and a check's result by name.
 
-#include <unistd.h>
-
 #include <chrono>
 #include <filesystem>
 #include <stdexcept>
@@ -12,6 +10,7 @@
 
 #include "bench/run.hpp"
 #include "bench/scenario.hpp"
+#include "tests/scratch_dir.hpp"
 
 namespace hil::bench::run_helpers {
 
@@ -26,9 +25,10 @@ inline Scenario scripted(const std::string& args) {
   return s;
 }
 
-// An empty folder <tmp>/<suite>_<pid>/<name> (removed first; created by the run).
+// A run's --out folder in this process's scratch folder (tests/scratch_dir.hpp): it does not
+// exist yet; the run creates it.
 inline std::filesystem::path outDir(const std::string& suite, const std::string& name) {
-  const auto d = std::filesystem::temp_directory_path() / (suite + "_" + std::to_string(::getpid())) / name;
+  const auto d = test_support::ScratchDirs::instance().root(suite) / name;
   std::filesystem::remove_all(d);
   return d;
 }

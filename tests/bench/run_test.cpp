@@ -19,7 +19,7 @@ namespace {
 
 std::string slurp(const std::filesystem::path& p) { return readTextFile(p).value_or(""); }
 
-std::filesystem::path outDir(const std::string& name) { return run_helpers::outDir("hil_run_test", name); }
+std::filesystem::path outDir(const std::string& name) { return run_helpers::outDir("run_test", name); }
 
 using run_helpers::check;
 using run_helpers::scripted;

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "common/error.hpp"
+#include "tests/scratch_dir.hpp"
 
 namespace hil::bench {
 namespace {
@@ -122,8 +123,7 @@ TEST(Scenario, RefusesFilesThatAreNoScenarioNamingTheFile) {
 }
 
 TEST(Scenario, AnExtendsCycleIsRefusedNamingTheFileThatCloses) {
-  const auto dir = std::filesystem::temp_directory_path() / "hil_scenario_cycle";
-  std::filesystem::create_directories(dir);
+  const auto dir = test_support::scratchDir("scenario_test", "scenario_cycle");
   std::ofstream(dir / "a.yaml") << "extends: b.yaml\n";
   std::ofstream(dir / "b.yaml") << "extends: a.yaml\n";
   try {
@@ -135,8 +135,7 @@ TEST(Scenario, AnExtendsCycleIsRefusedNamingTheFileThatCloses) {
 }
 
 TEST(Scenario, ExtendsAnotherFileAndOverridesItKeyByKey) {
-  const auto dir = std::filesystem::temp_directory_path() / "hil_scenario_test";
-  std::filesystem::create_directories(dir);
+  const auto dir = test_support::scratchDir("scenario_test", "scenario_test");
   std::ofstream(dir / "base.yaml") << "seed: 3\nduration: 60 s\nplant:\n  scatter: {count: 5, keep_out: 1.5}\n";
   std::ofstream(dir / "bad.yaml") << "plant:\n  scatter: {cont: 5}\n";
   const Scenario s = parseScenario("extends: base.yaml\nplant:\n  scatter: {count: 9}\n", "child.yaml", dir);
@@ -198,8 +197,7 @@ TEST(Scenario, RefusesBudgetsThatMakeAChecksVerdictMeaningless) {
 TEST(Scenario, AnImpossibleValueIsReportedWhereItWasWrittenEvenInABaseFile) {
   EXPECT_NE(errorOf("seed: 2\nplant:\n  chassis:\n    wheel_radius: -1\n").find("s.yaml:4:19: plant.chassis.wheel_radius"),
             std::string::npos);
-  const auto dir = std::filesystem::temp_directory_path() / "hil_scenario_marks";
-  std::filesystem::create_directories(dir);
+  const auto dir = test_support::scratchDir("scenario_test", "scenario_marks");
   std::ofstream(dir / "base.yaml") << "seed: 3\nplant:\n  storage: {track_capacity: 0}\n";
   try {
     parseScenario("extends: base.yaml\nduration: 10 s\n", "child.yaml", dir);

@@ -9,6 +9,7 @@
 
 #include "common/error.hpp"
 #include "common/text_file.hpp"
+#include "tests/scratch_dir.hpp"
 
 namespace hil::fwif {
 namespace {
@@ -16,11 +17,7 @@ namespace {
 using namespace hil::time_literals;
 
 std::filesystem::path tempDir() {
-  const auto d = std::filesystem::temp_directory_path() /
-                 ("hil_log_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
-                  ::testing::UnitTest::GetInstance()->current_test_info()->name());
-  std::filesystem::create_directories(d);
-  return d;
+  return test_support::scratchDir("frame_log_test", ::testing::UnitTest::GetInstance()->current_test_info()->name());
 }
 
 TEST(CanFrameText, CandumpFormRoundTrips) {

@@ -40,8 +40,17 @@ std::vector<std::string> filesIn(const std::string& dir, std::string_view suffix
 }
 
 std::string scratchFile(std::string_view suffix) {
+  // Removed at exit (libFuzzer and the replay main both return or call exit); a crash keeps it.
+  struct Scratch {
+    std::vector<std::string> paths;
+    ~Scratch() {
+      for (const std::string& p : paths) std::remove(p.c_str());
+    }
+  };
+  static Scratch scratch;
   const auto dir = std::filesystem::temp_directory_path();
-  return (dir / ("hil-fuzz-" + std::to_string(::getpid()) + std::string(suffix))).string();
+  scratch.paths.push_back((dir / ("hil-fuzz-" + std::to_string(::getpid()) + std::string(suffix))).string());
+  return scratch.paths.back();
 }
 
 }  // namespace hil::fuzz

@@ -7,6 +7,9 @@
 # board keeps smoke.yaml's (cycles within 1 ms, latency 10 ms, loops under 2 ms).
 extends: ../../../bench/scenarios/smoke.yaml
 timing: realtime
+# smoke.yaml's mission ends at 36 s and its Standby is judged 2 s later: 45 s judges every check
+# in each of the four real-time runs, half of smoke.yaml's 90 (the test runs serially, alone).
+duration: 45 s
 firmware: exec:hil_fw_host --free-running
 realtime:
   priority: 50          # SCHED_FIFO where permitted (root in CI); a message and normal scheduling where not
