@@ -53,7 +53,7 @@ CampaignDb::CampaignDb(const std::filesystem::path& path) : path_(path.string())
     const std::string why = db_ ? sqlite3_errmsg(db_) : "out of memory";
     sqlite3_close(db_);
     db_ = nullptr;
-    throw std::runtime_error(path_ + ": " + why);
+    throw ConfigError(path_, "cannot open the database: " + why);  // a missing folder, no permission
   }
   sqlite3_busy_timeout(db_, 10000);  // ms: another process writing the same file waits, never spins forever
   try {
@@ -95,9 +95,20 @@ std::set<std::string> CampaignDb::finishedIds() const {
   return out;
 }
 
-void CampaignDb::insert(const RunRecord& r) {
+void CampaignDb::transaction(const std::function<void()>& body) {
+  if (sqlite3_get_autocommit(db_) == 0) return body();  // inside one already: it commits with that one
   exec("BEGIN IMMEDIATE");
   try {
+    body();
+  } catch (...) {
+    exec("ROLLBACK");
+    throw;
+  }
+  exec("COMMIT");
+}
+
+void CampaignDb::insert(const RunRecord& r) {
+  transaction([&] {
     Stmt q(db_, "INSERT OR REPLACE INTO runs VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
     q.text(1, r.id);
     q.text(2, r.scenario);
@@ -116,11 +127,7 @@ void CampaignDb::insert(const RunRecord& r) {
     q.text(15, r.outcome);
     q.text(16, r.report_dir);
     if (sqlite3_step(q.s) != SQLITE_DONE) throw std::runtime_error(path_ + ": " + sqlite3_errmsg(db_));
-  } catch (...) {
-    exec("ROLLBACK");
-    throw;
-  }
-  exec("COMMIT");
+  });
 }
 
 std::vector<RunRecord> CampaignDb::all() const {
@@ -157,8 +164,7 @@ void CampaignDb::classifyAll(double tolerance) {
   std::map<std::pair<std::string, std::uint64_t>, const RunRecord*> golden;
   for (const RunRecord& r : runs)
     if (r.fault_set == "none") golden[{r.scenario, r.seed}] = &r;
-  exec("BEGIN IMMEDIATE");
-  try {
+  transaction([&] {
     Stmt q(db_, "UPDATE runs SET outcome = ? WHERE id = ?");
     for (const RunRecord& r : runs) {
       const auto g = golden.find({r.scenario, r.seed});
@@ -171,11 +177,7 @@ void CampaignDb::classifyAll(double tolerance) {
       if (sqlite3_step(q.s) != SQLITE_DONE) throw std::runtime_error(path_ + ": " + sqlite3_errmsg(db_));
       sqlite3_reset(q.s);
     }
-  } catch (...) {
-    exec("ROLLBACK");
-    throw;
-  }
-  exec("COMMIT");
+  });
 }
 
 void CampaignDb::setMeta(const std::string& key, const std::string& value) {

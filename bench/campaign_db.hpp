@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <set>
 #include <string>
@@ -30,12 +31,15 @@ struct RunRecord {
 class CampaignDb {
  public:
   // Opens or creates; throws ConfigError naming the file when it is no database or a damaged one
-  // (SQLite's quick_check), std::runtime_error when it cannot be opened.
+  // (SQLite's quick_check) or cannot be opened (a missing folder, no permission).
   explicit CampaignDb(const std::filesystem::path& path);
   ~CampaignDb();
   CampaignDb(const CampaignDb&) = delete;
   CampaignDb& operator=(const CampaignDb&) = delete;
 
+  // Runs `body`'s writes as one transaction (all or none, however the process ends); inside a
+  // transaction already open, as part of it. A throw from `body` rolls it back.
+  void transaction(const std::function<void()>& body);
   std::set<std::string> finishedIds() const;
   void insert(const RunRecord& r);                        // one transaction (replaces a row with the same id)
   std::vector<RunRecord> all() const;                     // ordered by id

@@ -260,7 +260,10 @@ set_tests_properties(ACampaignInterruptedWhileItsWorkersWaitForTheirFirmwareLeav
 add_test(NAME HilbenchCommandLineReportsAndExitStatuses
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench/cli_test.sh $<TARGET_FILE:hilbench> ${PROJECT_SOURCE_DIR}
           $<TARGET_FILE:hil_scripted_firmware>)
-set_tests_properties(HilbenchCommandLineReportsAndExitStatuses PROPERTIES LABELS bench)
+add_test(NAME EveryCommandLineOptionGivenABadValueExitsTwoNamingIt
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench/cli_options_test.sh $<TARGET_FILE:hilbench> ${PROJECT_SOURCE_DIR})
+set_tests_properties(HilbenchCommandLineReportsAndExitStatuses EveryCommandLineOptionGivenABadValueExitsTwoNamingIt
+  PROPERTIES LABELS bench)
 
 # Real time (issue 16): smoke.yaml on the wall clock against hil_fw_host --free-running over
 # unix:// and a pty with SLCAN, and a stalled bench giving inconclusive timing checks. Serial:

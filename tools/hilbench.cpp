@@ -11,22 +11,21 @@
 // Exit status: 0 pass, 1 a check failed (the firmware hanging or crashing included), 2 bad input
 // or usage, 3 an internal or infrastructure error, 4 inconclusive (real time: the bench was late).
 
-#include <algorithm>
+#include <sys/prctl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cctype>
+#include <charconv>
 #include <csignal>
 #include <cstdio>
-#include <fstream>
 #include <cstdlib>
+#include <fstream>
 #include <iostream>
 #include <string>
+#include <thread>
 
 #include <CLI/CLI.hpp>
-
-#include <sys/prctl.h>
-
-#include <thread>
 
 #include "bench/campaign_report.hpp"
 #include "bench/campaign_runner.hpp"
@@ -35,9 +34,9 @@
 #include "bench/run.hpp"
 #include "bench/run_report.hpp"
 #include "bench/scenario.hpp"
-#include "common/yaml_archive.hpp"
 #include "common/error.hpp"
 #include "common/text_file.hpp"
+#include "common/yaml_archive.hpp"
 
 namespace {
 
@@ -54,10 +53,30 @@ std::string safeName(std::string name) {
   return name.empty() || name == "." || name == ".." ? "scenario" : name;
 }
 
+// A value given on the command line is used or refused, never taken as "not given": an empty
+// --out, --link or --firmware once ran with the defaults.
+const CLI::Validator kNonEmpty([](const std::string& v) { return v.empty() ? std::string("expected a value, got ''") : std::string(); },
+                               "", "non-empty");
+
+// Digits only, within 64 bits: CLI11's own conversion wrapped an overflowing --seed to a valid one.
+bool parseUnsigned(std::string_view text, std::uint64_t& out) {
+  if (text.empty() || !std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; })) return false;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), out);
+  return ec == std::errc() && end == text.data() + text.size();
+}
+
+// --firmware's text as a firmware, its error named by the option.
+FirmwareSpec firmwareOption(const std::string& text) {
+  try {
+    return parseFirmwareSpec(text);
+  } catch (const hil::ConfigError& e) {
+    throw hil::ConfigError("--firmware", e.reason());
+  }
+}
+
 struct RunArgs {
-  std::string scenario, out, firmware, link, duration, delivery, test_stall;
-  std::uint64_t seed = 0;
-  bool seed_given = false, quiet = false, json = false, exit_with_parent = false, realtime = false;
+  std::string scenario, out, firmware, link, duration, delivery, test_stall, seed;
+  bool quiet = false, json = false, exit_with_parent = false, realtime = false;
 };
 
 struct CampaignArgs {
@@ -86,7 +105,14 @@ int campaign(const CampaignArgs& a) {
   opt.out = a.out.empty() ? std::filesystem::path("out/campaigns") / safeName(spec.name) : std::filesystem::path(a.out);
   opt.db = a.db.empty() ? opt.out / "campaign.db" : std::filesystem::path(a.db);
   opt.jobs = a.jobs;
-  if (std::sscanf(a.shard.c_str(), "%d/%d", &opt.shard_k, &opt.shard_n) != 2) throw hil::ConfigError("--shard", "expected K/N, e.g. 2/8");
+  const std::size_t slash = a.shard.find('/');
+  std::uint64_t k = 0, n = 0;
+  if (slash == std::string::npos || !parseUnsigned(std::string_view(a.shard).substr(0, slash), k) ||
+      !parseUnsigned(std::string_view(a.shard).substr(slash + 1), n) || n > 1'000'000)
+    throw hil::ConfigError("--shard", "expected K/N, e.g. 2/8, got '" + a.shard + "'");
+  opt.shard_k = static_cast<int>(std::min<std::uint64_t>(k, n + 1));  // runCampaign refuses K outside 1..N
+  opt.shard_n = static_cast<int>(n);
+  if (!a.firmware.empty()) firmwareOption(a.firmware);  // refused before any run, not in every run
   opt.hilbench = selfPath();
   opt.firmware = a.firmware;
   opt.progress = !a.quiet && ::isatty(2);
@@ -106,16 +132,19 @@ int campaign(const CampaignArgs& a) {
 
 int merge(const std::vector<std::string>& files) {
   if (files.size() < 2) throw hil::ConfigError("merge", "expected OUT.db and at least one shard database");
-  CampaignDb out(files[0]);
-  double tolerance = 0.10;
-  for (std::size_t i = 1; i < files.size(); ++i) {
+  for (std::size_t i = 1; i < files.size(); ++i)
     if (!std::filesystem::exists(files[i])) throw hil::ConfigError(files[i], "no such database");
-    const CampaignDb in(files[i]);
-    for (const RunRecord& r : in.all()) out.insert(r);
-    if (const std::string t = in.meta("tolerance"); !t.empty()) tolerance = std::stod(t);
-  }
-  out.setMeta("tolerance", std::to_string(tolerance));
-  out.classifyAll(tolerance);
+  CampaignDb out(files[0]);
+  out.transaction([&] {  // all of it or none: a merge killed mid-way leaves OUT.db as it was
+    double tolerance = 0.10;
+    for (std::size_t i = 1; i < files.size(); ++i) {
+      const CampaignDb in(files[i]);
+      for (const RunRecord& r : in.all()) out.insert(r);
+      if (const std::string t = in.meta("tolerance"); !t.empty()) tolerance = std::stod(t);
+    }
+    out.setMeta("tolerance", std::to_string(tolerance));
+    out.classifyAll(tolerance);
+  });
   std::printf("%s: %zu runs\n%s", files[0].c_str(), out.all().size(), campaignSummary(out.all()).c_str());
   return 0;
 }
@@ -152,15 +181,16 @@ int compare(const std::string& a, const std::string& b) {
 
 Scenario load(const RunArgs& a) {
   Scenario s = loadScenario(a.scenario);
-  if (a.seed_given) s.loop.seed = a.seed;
+  if (!a.seed.empty() && !parseUnsigned(a.seed, s.loop.seed))
+    throw hil::ConfigError("--seed", "expected an integer from 0 to 18446744073709551615, got '" + a.seed + "'");
   if (!a.firmware.empty()) {
     const std::string link = s.firmware.link;
-    s.firmware = parseFirmwareSpec(a.firmware);
+    s.firmware = firmwareOption(a.firmware);
     s.firmware.link = link;
   }
   if (!a.link.empty()) s.firmware.link = a.link;
-  if (!a.duration.empty() && !hil::config::parseDuration(a.duration, s.duration))
-    throw hil::ConfigError("--duration", "expected a duration with its unit, e.g. '60 s'");
+  if (!a.duration.empty() && (!hil::config::parseDuration(a.duration, s.duration) || s.duration <= hil::SimTime::zero()))
+    throw hil::ConfigError("--duration", "expected a duration over 0 with its unit, e.g. '60 s', up to 9e9 s; got '" + a.duration + "'");
   if (!a.delivery.empty()) {
     const auto names = hil::fwif::deliveryNames();
     const auto it = std::find(names.begin(), names.end(), a.delivery);
@@ -231,14 +261,12 @@ int main(int argc, char** argv) {
   RunArgs a;
   CLI::App* r = app.add_subcommand("run", "run a scenario against a firmware and check it");
   r->add_option("scenario", a.scenario, "scenario file (YAML)")->required()->check(CLI::ExistingFile);
-  r->add_option("--out", a.out, "directory for the reports (default out/NAME)");
-  r->add_option("--seed", a.seed, "override the scenario's seed")
-      ->check(CLI::NonNegativeNumber)
-      ->each([&](const std::string&) { a.seed_given = true; });
-  r->add_option("--firmware", a.firmware, "reference, or exec:'PROGRAM ARGS' ({link} becomes the link URL)");
-  r->add_option("--link", a.link, "exec firmware: unix (default) or socketcan://IFACE; qemu: cobs (default) or slcan");
-  r->add_option("--duration", a.duration, "override the simulated duration, e.g. '60 s'");
-  r->add_option("--delivery", a.delivery, "override lockstep.delivery: declared, exact or latched (docs/lockstep.md)");
+  r->add_option("--out", a.out, "directory for the reports (default out/NAME)")->check(kNonEmpty);
+  r->add_option("--seed", a.seed, "override the scenario's seed (0 to 2^64-1)")->check(kNonEmpty)->type_name("UINT");
+  r->add_option("--firmware", a.firmware, "reference, or exec:'PROGRAM ARGS' ({link} becomes the link URL)")->check(kNonEmpty);
+  r->add_option("--link", a.link, "exec firmware: unix (default) or socketcan://IFACE; qemu: cobs (default) or slcan")->check(kNonEmpty);
+  r->add_option("--duration", a.duration, "override the simulated duration, e.g. '60 s'")->check(kNonEmpty)->type_name("DURATION");
+  r->add_option("--delivery", a.delivery, "override lockstep.delivery: declared, exact or latched (docs/lockstep.md)")->check(kNonEmpty);
   r->add_flag("--realtime", a.realtime, "timing: realtime — wall-clock deadlines for a firmware on its own clock (a board)");
   r->add_option("--test-bench-stall", a.test_stall, "test-only: the bench sleeps FOR at AT in a realtime run ('5 s+30 ms')")->group("");
   r->add_flag("-q,--quiet", a.quiet, "no progress and no table; the exit status says it");
@@ -248,10 +276,10 @@ int main(int argc, char** argv) {
   CLI::App* cp = app.add_subcommand("campaign", "run a fault campaign: scenarios x fault sets x seeds, into SQLite");
   cp->add_option("campaign", ca.file, "campaign file (YAML)")->required()->check(CLI::ExistingFile);
   cp->add_option("-j,--jobs", ca.jobs, "parallel runs (default: the cores)")->check(CLI::Range(1, 256));
-  cp->add_option("--shard", ca.shard, "run shard K of N (K/N)");
-  cp->add_option("--out", ca.out, "folder for the runs' reports (default out/campaigns/NAME)");
-  cp->add_option("--db", ca.db, "SQLite database (default OUT/campaign.db); an existing one is resumed");
-  cp->add_option("--firmware", ca.firmware, "override every scenario's firmware");
+  cp->add_option("--shard", ca.shard, "run shard K of N")->check(kNonEmpty)->type_name("K/N");
+  cp->add_option("--out", ca.out, "folder for the runs' reports (default out/campaigns/NAME)")->check(kNonEmpty);
+  cp->add_option("--db", ca.db, "SQLite database (default OUT/campaign.db); an existing one is resumed")->check(kNonEmpty);
+  cp->add_option("--firmware", ca.firmware, "override every scenario's firmware")->check(kNonEmpty);
   cp->add_flag("-q,--quiet", ca.quiet, "no progress and no summary");
   std::vector<std::string> merge_files;
   CLI::App* mg = app.add_subcommand("merge", "merge shard databases into one");
@@ -259,8 +287,8 @@ int main(int argc, char** argv) {
   std::string report_db, html, junit;
   CLI::App* rp = app.add_subcommand("report", "summarise a campaign database");
   rp->add_option("database", report_db, "campaign database")->required();
-  rp->add_option("--html", html, "write a self-contained HTML page into this folder");
-  rp->add_option("--junit", junit, "write junit.xml here");
+  rp->add_option("--html", html, "write a self-contained HTML page into this folder")->check(kNonEmpty);
+  rp->add_option("--junit", junit, "write junit.xml here")->check(kNonEmpty);
   std::string cmp_a, cmp_b;
   CLI::App* cm = app.add_subcommand("compare", "compare two campaign databases (exit 1 on regressions)");
   cm->add_option("a", cmp_a, "reference database")->required();
@@ -270,7 +298,7 @@ int main(int argc, char** argv) {
   c->add_option("scenario,--scenario", ck.scenario, "scenario file (YAML): its checks and budgets")->required()->check(CLI::ExistingFile);
   c->add_option("--log", ck.log, "a frame log: a run's frames.log or a candump -l capture")->check(CLI::ExistingFile);
   c->add_option("--truth", ck.truth, "the run's truth.bin (default: beside the log, if there)")->check(CLI::ExistingFile);
-  c->add_option("--out", ck.out, "write report.json, junit.xml and trajectory.png here");
+  c->add_option("--out", ck.out, "write report.json, junit.xml and trajectory.png here")->check(kNonEmpty);
   c->add_flag("-q,--quiet", ck.quiet, "no table; the exit status says it");
   c->add_flag("--json", ck.json, "print report.json to stdout");
   try {

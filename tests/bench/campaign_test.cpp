@@ -151,6 +151,50 @@ TEST(CampaignRun, ShardsMergedEqualTheUnshardedCampaign) {
   EXPECT_EQ(table(d / "all.db"), table(whole / "campaign.db"));
 }
 
+// `hilbench merge` SIGKILLed at moments spread over its work leaves OUT.db with all the shards'
+// runs or none of them — never a part that `report` and `compare` would take for the whole
+// campaign. A kill that leaves SQLite's journal behind came inside the merge's transaction.
+TEST(CampaignMerge, KilledAtAnyMomentItLeavesTheOutputWholeOrAsItWas) {
+  const auto d = fresh("merge_kill");
+  std::vector<std::string> merge_args{HILBENCH, "merge", (d / "all.db").string()};
+  constexpr int kShards = 3, kRunsPerShard = 1000;  // a merge of about 100 ms
+  for (int k = 0; k < kShards; ++k) {
+    const auto shard = d / ("s" + std::to_string(k) + ".db");
+    CampaignDb db(shard);
+    db.transaction([&] {
+      for (int i = 0; i < kRunsPerShard; ++i) {
+        RunRecord r;
+        r.id = "s/f" + std::to_string(k) + "/seed" + std::to_string(i);
+        r.scenario = "s";
+        r.fault_set = i % 5 == 0 ? "none" : "f" + std::to_string(k);
+        r.seed = static_cast<std::uint64_t>(i);
+        r.summary.metrics = {{"mission.t_s", 100.0 + i % 7}, {"mission.cleared", 16}};
+        r.reason = std::string(100, 'x');
+        db.insert(r);
+      }
+    });
+    merge_args.push_back(shard.string());
+  }
+  const std::size_t whole = kShards * kRunsPerShard;
+  int kills = 0, inside = 0;
+  for (int delay_ms = 2; delay_ms <= 300; delay_ms += 10) {
+    std::filesystem::remove(d / "all.db");
+    ChildProcess c(merge_args);
+    std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
+    c.signal(SIGKILL);
+    if (c.wait(10s) != 128 + SIGKILL) break;  // it finished first: later delays would too
+    ++kills;
+    inside += std::filesystem::exists(d / "all.db-journal") ? 1 : 0;
+    if (!std::filesystem::exists(d / "all.db")) continue;
+    const std::size_t n = CampaignDb(d / "all.db").all().size();  // opening rolls a journal back
+    EXPECT_TRUE(n == 0 || n == whole) << "killed after " << delay_ms << " ms: " << n << " of " << whole << " runs";
+  }
+  std::printf("%d kills, %d of them inside the merge's transaction\n", kills, inside);
+  EXPECT_GE(inside, 1) << kills << " kills, none inside the merge's transaction: the test judged nothing";
+  ASSERT_EQ(hilbench({"merge", (d / "all.db").string(), (d / "s0.db").string(), (d / "s1.db").string(), (d / "s2.db").string()}), 0);
+  EXPECT_EQ(CampaignDb(d / "all.db").all().size(), whole);
+}
+
 TEST(CampaignDatabase, ADamagedFileIsReportedNeverReadAsAShorterOne) {
   const auto d = fresh("corrupt");
   const auto db = d / "campaign.db";
