@@ -64,19 +64,31 @@ RunRecord record(const Worker& w, int status) {
   return r;
 }
 
+// Progress on stderr: a bar redrawn in place on a terminal; in a CI log, a line at most every
+// 10 s of wall time and one when the last run is in.
 struct Bar {
-  bool on;
+  CampaignOptions::Progress style;
   int total;
   std::map<std::string, int> counts;
-  std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
-  void show(int done, int ran) const {
-    if (!on) return;
-    const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now(), last_line{};
+  int last_done = -1;
+  void show(int done, int ran) {
+    if (style == CampaignOptions::Progress::None) return;
+    const auto now = std::chrono::steady_clock::now();
+    const double el = std::chrono::duration<double>(now - start).count();
     const double eta = ran > 0 ? el / ran * (total - done) : 0.0;
-    const int width = 24, fill = total > 0 ? width * done / total : width;
-    std::fprintf(stderr, "\r[%.*s%.*s] %d/%d", fill, "########################", width - fill, "........................", done, total);
-    for (const auto& [k, v] : counts) std::fprintf(stderr, "  %s %d", k.c_str(), v);
-    std::fprintf(stderr, "  ETA %.0f s   ", eta);
+    std::string tally;
+    for (const auto& [k, v] : counts) tally += "  " + k + " " + std::to_string(v);
+    if (style == CampaignOptions::Progress::Bar) {
+      const int width = 24, fill = total > 0 ? width * done / total : width;
+      std::fprintf(stderr, "\r[%.*s%.*s] %d/%d%s  ETA %.0f s   ", fill, "########################", width - fill,
+                   "........................", done, total, tally.c_str(), eta);
+      return;
+    }
+    if (done == last_done || (now - last_line < std::chrono::seconds(10) && done < total)) return;
+    std::fprintf(stderr, "campaign: %d/%d runs%s  (%.0f s, ETA %.0f s)\n", done, total, tally.c_str(), el, eta);
+    last_line = now;
+    last_done = done;
   }
 };
 
@@ -180,7 +192,7 @@ CampaignProgress runCampaign(const faults::CampaignSpec& spec, const CampaignOpt
     bar.show(p.skipped + p.ran, p.ran);
     if (!finished_one) std::this_thread::sleep_for(5ms);
   }
-  if (opt.progress) std::fprintf(stderr, "\r\033[K");
+  if (opt.progress == CampaignOptions::Progress::Bar) std::fprintf(stderr, "\r\033[K");
   p.interrupted = p.interrupted || interrupted();
   db.classifyAll(spec.tolerance);
   return p;

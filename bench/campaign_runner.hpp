@@ -6,6 +6,7 @@
 // A worker is its own process, so a firmware that takes its bench down takes only that run.
 
 #include <csignal>
+#include <cstdint>
 #include <filesystem>
 #include <string>
 
@@ -21,7 +22,9 @@ struct CampaignOptions {
   int shard_k = 1, shard_n = 1;
   std::string hilbench;            // this program, to start the workers with
   std::string firmware;            // overrides the scenarios' firmware ("" keeps them)
-  bool progress = false;           // a progress line with counts per outcome and an ETA, on stderr
+  // On stderr, with counts per verdict and an ETA: a bar redrawn in place (a terminal), or a
+  // line at most every 10 s (a CI log), or nothing.
+  enum class Progress : std::uint8_t { None, Bar, Lines } progress = Progress::None;
   const volatile std::sig_atomic_t* interrupted = nullptr;
 };
 

@@ -9,6 +9,7 @@
 
 #include "bench/actuation.hpp"
 #include "bench/catalogue_spec.hpp"
+#include "bench/taps/signal_tap.hpp"
 #include "bench/truth_log.hpp"
 #include "common/error.hpp"
 #include "firmware_iface/frame_log.hpp"
@@ -63,9 +64,11 @@ LoggedFrames readFrames(const std::filesystem::path& path, const fwif::Catalogue
 // closed loop decoded them, and goes to the checks and the trajectory.
 class Replay {
  public:
-  Replay(const Scenario& s, const fwif::Catalogue& catalogue, const std::filesystem::path& frames, bool with_truth)
+  Replay(const Scenario& s, const fwif::Catalogue& catalogue, const std::filesystem::path& frames, bool with_truth, RecordFormats record)
       : catalogue_(catalogue), path_(frames.string()), frames_(readFrames(frames, catalogue, !with_truth)), counted_(with_truth),
-        checks_(s.checks.make({catalogue, s.loop.plant, s.loop.sensors}, with_truth)) {}
+        checks_(s.checks.make({catalogue, s.loop.plant, s.loop.sensors}, with_truth)) {
+    if (with_truth && record != RecordFormats::None) signals_.emplace(catalogue, SignalTapDef{.keep_frames = wantsMcap(record)});
+  }
 
   // `windows`: the fault windows opened by t (the trajectory marks where each opened).
   void stop(const RecordedStop& st, const BenchLateness* bench, const std::vector<faults::AppliedWindow>* windows, bool apply) {
@@ -85,6 +88,7 @@ class Replay {
       if (!trajectory_) trajectory_.emplace(st.truth, *windows);
       trajectory_->observe(o);
     }
+    if (signals_) signals_->observe(o);
     ++stops_;
   }
 
@@ -108,6 +112,7 @@ class Replay {
   void finish(SimTime end, bool firmware_failed, RunResult& r) {
     for (auto& c : checks_) r.checks.push_back(c->finish(end, firmware_failed));
   }
+  std::optional<SignalRecording> signals() { return signals_ ? std::optional(signals_->take()) : std::nullopt; }
   std::optional<Trajectory> trajectory(const plant::Truth& end) const {
     return trajectory_ ? std::optional(trajectory_->finish(end)) : std::nullopt;
   }
@@ -136,6 +141,7 @@ class Replay {
   bool counted_;
   std::vector<std::unique_ptr<Check>> checks_;
   std::optional<TrajectoryTap> trajectory_;
+  std::optional<SignalTap> signals_;
   std::size_t next_to_ = 0, next_from_ = 0;
   std::vector<fwif::CanFrame> received_;
   std::vector<SimTime> arrived_;
@@ -168,6 +174,7 @@ void replayWithTruth(Replay& replay, const std::filesystem::path& truth_path, Ru
   r.reached = end.reached;
   r.fault_windows = end.fault_windows;
   if (auto t = replay.trajectory(end.truth)) r.trajectory = std::move(*t);
+  r.signals = replay.signals();
   r.verdict = end.verdict;
   r.reason = end.reason;
 }
@@ -199,7 +206,8 @@ RunResult recheckRun(const Scenario& s, const RecheckInput& in) {
   r.catalogue_hash = loaded.hash;
   r.dbc_warnings = std::move(loaded.warnings);
   const bool with_truth = !in.truth.empty();
-  Replay replay(s, loaded.catalogue, in.frames, with_truth);
+  Replay replay(s, loaded.catalogue, in.frames, with_truth, in.record);
+  r.record = in.record;
   if (with_truth) replayWithTruth(replay, in.truth, r);
   else replayFramesAlone(replay, r);
   if (r.verdict == Verdict::Pass) judgeChecks(r);

@@ -21,6 +21,7 @@ namespace hil::bench {
 struct RecheckInput {
   std::filesystem::path frames;  // a candump log
   std::filesystem::path truth;   // the run's truth.bin; empty: none
+  RecordFormats record = RecordFormats::None;  // signals over time, as the run records them (needs the truth)
 };
 
 // Throws ConfigError naming the file (and line or byte) for an unreadable or malformed log, or

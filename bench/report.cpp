@@ -4,6 +4,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "bench/run_recording.hpp"
 #include "bench/run_report.hpp"
 #include "bench/trajectory_picture.hpp"
 #include "common/text_file.hpp"
@@ -116,6 +117,8 @@ void writeReports(const Scenario& s, const RunResult& r, const std::filesystem::
   writeTextFile(dir / "report.json", reportJson(s, r));
   writeTextFile(dir / "junit.xml", junitXml(s, r));
   drawTrajectory(s.loop.plant, r.trajectory, dir / "trajectory.png");
+  if (r.signals && wantsCsv(r.record)) writeTextFile(dir / "signals.csv", signalsCsv(*r.signals, r.fault_windows));
+  if (r.signals && wantsMcap(r.record)) writeTextFile(dir / "run.mcap", runMcap(*r.signals, r, s.loop.plant));
 }
 
 }  // namespace hil::bench

@@ -12,6 +12,7 @@
 #include "bench/taps/end_conditions.hpp"
 #include "bench/taps/frame_log_tap.hpp"
 #include "bench/taps/progress_tap.hpp"
+#include "bench/taps/signal_tap.hpp"
 #include "bench/truth_log.hpp"
 #include "common/error.hpp"
 #include "common/text_file.hpp"
@@ -152,6 +153,9 @@ RunResult runScenario(const Scenario& s, const RunOptions& opt) {
   if (truth_log) loop.addTap(*truth_log);
   TrajectoryTap trajectory(loop.plant().truth(), loop.faults().windows());
   loop.addTap(trajectory);
+  std::optional<SignalTap> signals;
+  if (!opt.out.empty() && opt.record != RecordFormats::None)
+    loop.addTap(signals.emplace(catalogue, SignalTapDef{.keep_frames = wantsMcap(opt.record)}));
   std::optional<ProgressTap> progress;
   if (opt.progress) loop.addTap(progress.emplace(s.name, s.duration));
   NmeaOutput nmea(def, catalogue, loop.boundaries());
@@ -181,6 +185,10 @@ RunResult runScenario(const Scenario& s, const RunOptions& opt) {
   if (r.verdict == Verdict::Pass) judgeChecks(r);
   r.fault_windows = loop.faults().windows();
   r.trajectory = trajectory.finish(loop.plant().truth());
+  if (signals) {
+    r.record = opt.record;
+    r.signals = signals->take();
+  }
   if (nmea.writer) r.nmea = {nmea.port->path(), nmea.writer->written(), nmea.writer->dropped(), nmea.writer->damaged()};
   if (log && !log->flush()) {
     r.verdict = Verdict::Error;

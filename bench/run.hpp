@@ -16,6 +16,7 @@
 #include "bench/checks/check.hpp"
 #include "bench/realtime_pacer.hpp"
 #include "bench/scenario.hpp"
+#include "bench/taps/signal_tap.hpp"
 #include "bench/taps/trajectory_tap.hpp"
 #include "bench/verdict.hpp"
 #include "fault_injection/fault_schedule.hpp"
@@ -48,11 +49,16 @@ struct RunResult {
   std::optional<Nmea> nmea;                       // the GNSS's NMEA output, when the scenario had one
   std::optional<BenchTiming> bench_timing;        // a realtime run: the bench's own lateness
   std::string rechecked;                          // an offline re-check: what it judged ("frames.log + truth.bin"); empty for a run
+  std::string command;                            // the command line that ran it (report.json), set by the CLI
+  std::string started_utc;                        // when it started, ISO 8601 UTC ("2026-12-22T13:05:50Z")
+  RecordFormats record = RecordFormats::None;     // what writeReports writes from `signals`
+  std::optional<SignalRecording> signals;         // the run's signals over time, when recorded
 };
 
 struct RunOptions {
   std::filesystem::path out;   // reports and logs go here (created); empty: no files
   bool progress = false;       // a progress line on stderr
+  RecordFormats record = RecordFormats::Csv;  // signals.csv, run.mcap, both or none (needs `out`)
   const volatile std::sig_atomic_t* interrupted = nullptr;  // non-zero (a signal handler's flag): end early
 };
 

@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bench/version.hpp"
 #include "common/text_file.hpp"
 
 namespace hil::bench {
@@ -88,6 +89,7 @@ std::string hexHash(std::uint64_t v) {
 std::string reportJson(const Scenario& s, const RunResult& r) {
   OrderedJson j;
   j["schema"] = std::string(kReportSchema);
+  j["bench"] = {{"version", std::string(kBenchVersion)}, {"command", r.command}, {"started_utc", r.started_utc}};
   j["verdict"] = std::string(toString(r.verdict));
   j["reason"] = r.reason;
   j["scenario"] = {{"name", s.name}, {"description", s.description}, {"files", s.files}, {"hash", hexHash(s.hash)}};

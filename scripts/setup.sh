@@ -5,7 +5,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config git
   libbox2d-dev libeigen3-dev libopencv-dev
-  libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libsqlite3-dev sqlite3 libpng-dev
+  libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libsqlite3-dev sqlite3 libpng-dev zlib1g-dev libzstd-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   # third-party tools the tests check the bench against
   python3-can python3-serial python3-nmea2 socat tshark can-utils nodejs gpsd gpsd-clients
@@ -35,9 +35,10 @@ else
   $sudo apt-get install -y -q --no-install-recommends "${missing[@]}"
 fi
 
-# npm packages of the external checks (candied), pinned by tests/external/package-lock.json.
+# npm packages of the external checks (candied, @mcap/core, fzstd), pinned by
+# tests/external/package-lock.json; installed again when one is missing.
 here=$(cd "$(dirname "$0")/.." && pwd)
-if [ ! -d "$here/tests/external/node_modules/candied" ]; then
+if ! (for p in candied @mcap/core fzstd; do [ -d "$here/tests/external/node_modules/$p" ] || exit 1; done); then
   echo "setup: npm ci in tests/external"
   (cd "$here/tests/external" && npm ci --no-audit --no-fund --loglevel=error)
 fi

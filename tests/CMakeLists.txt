@@ -153,6 +153,8 @@ hil_external_test(TsharkDecodesThePcapng
   ${HIL_EXT}/check_tshark.sh ${HIL_EXT_OUT}/frames.pcapng ${HIL_EXT_OUT}/frames.jsonl)
 hil_external_test(CanUtilsLog2ascConvertsTheLog
   /usr/bin/python3 ${HIL_EXT}/check_log2asc.py ${HIL_EXT_OUT}/frames.wall.log ${HIL_EXT_OUT}/frames.jsonl)
+hil_external_test(McapCoreReadsARecordedRunAsItsCsvFrameLogAndReport
+  ${HIL_EXT}/check_mcap.sh $<TARGET_FILE:hilbench> ${PROJECT_SOURCE_DIR})
 hil_external_test(CandiedDecodesLikeTheCodec
   node ${HIL_EXT}/check_candied.mjs ${PROJECT_SOURCE_DIR}/firmware_iface/robot.dbc ${HIL_EXT_OUT}/frames.jsonl)
 hil_external_test(CandiedDecodesTheDbcCorpusLikeTheCodec
@@ -184,7 +186,7 @@ hil_add_test(hil_firmware_tests
 hil_add_test(hil_bench_tests
   SOURCES bench/checks_test.cpp bench/closed_loop_test.cpp bench/delivery_test.cpp bench/estimator_test.cpp bench/hostile_firmware_test.cpp
           bench/map_check_test.cpp
-          bench/nmea_test.cpp bench/oracle_checks_test.cpp bench/realtime_test.cpp bench/recheck_test.cpp bench/run_report_test.cpp bench/run_test.cpp
+          bench/nmea_test.cpp bench/oracle_checks_test.cpp bench/realtime_test.cpp bench/recheck_test.cpp bench/recording_test.cpp bench/run_report_test.cpp bench/run_test.cpp
           bench/scenario_test.cpp
   DEPS hil::bench hil::firmware_link
   LABELS bench)

@@ -20,6 +20,7 @@
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <fstream>
 #include <iostream>
 #include <string>
@@ -34,6 +35,7 @@
 #include "bench/run.hpp"
 #include "bench/run_report.hpp"
 #include "bench/scenario.hpp"
+#include "bench/version.hpp"
 #include "common/error.hpp"
 #include "common/text_file.hpp"
 #include "common/yaml_archive.hpp"
@@ -74,8 +76,34 @@ FirmwareSpec firmwareOption(const std::string& text) {
   }
 }
 
+// What report.json says about how a run was started: the command line, and when (UTC).
+struct Invocation {
+  std::string command, started_utc;
+  void stamp(RunResult& r) const {
+    r.command = command;
+    r.started_utc = started_utc;
+  }
+};
+Invocation g_invocation;
+
+Invocation invocationOf(int argc, char** argv) {
+  Invocation inv;
+  for (int i = 0; i < argc; ++i) {
+    const std::string a = argv[i];
+    const bool plain = !a.empty() && a.find_first_of(" \t\"'\\$") == std::string::npos;
+    inv.command += (i ? " " : "") + (plain ? a : "'" + a + "'");
+  }
+  char b[32];
+  const std::time_t now = std::time(nullptr);
+  std::tm utc{};
+  ::gmtime_r(&now, &utc);
+  std::strftime(b, sizeof b, "%Y-%m-%dT%H:%M:%SZ", &utc);
+  inv.started_utc = b;
+  return inv;
+}
+
 struct RunArgs {
-  std::string scenario, out, firmware, link, duration, delivery, test_stall, seed;
+  std::string scenario, out, firmware, link, duration, delivery, test_stall, seed, record = "csv";
   bool quiet = false, json = false, exit_with_parent = false, realtime = false;
 };
 
@@ -115,7 +143,7 @@ int campaign(const CampaignArgs& a) {
   if (!a.firmware.empty()) firmwareOption(a.firmware);  // refused before any run, not in every run
   opt.hilbench = selfPath();
   opt.firmware = a.firmware;
-  opt.progress = !a.quiet && ::isatty(2);
+  opt.progress = a.quiet ? CampaignOptions::Progress::None : ::isatty(2) ? CampaignOptions::Progress::Bar : CampaignOptions::Progress::Lines;
   opt.interrupted = &g_interrupted;
   catchSignals();
   const CampaignProgress p = runCampaign(spec, opt);
@@ -213,27 +241,34 @@ int run(const RunArgs& a) {
   const std::filesystem::path out = a.out.empty() ? std::filesystem::path("out") / safeName(s.name) : std::filesystem::path(a.out);
   RunOptions opt;
   opt.out = out;
+  opt.record = *recordFormatsNamed(a.record);  // CLI11 checked the name
   opt.progress = !a.quiet && !a.json && ::isatty(2);
   opt.interrupted = &g_interrupted;
   catchSignals();
   if (a.exit_with_parent) ::prctl(PR_SET_PDEATHSIG, SIGTERM);  // a campaign worker ends with its campaign
-  const RunResult r = runScenario(s, opt);
+  RunResult r = runScenario(s, opt);
+  g_invocation.stamp(r);
   writeReports(s, r, out);
   if (a.json) std::cout << reportJson(s, r);
-  else if (!a.quiet) std::cout << verdictTable(s, r) << "reports in " << out.string() << "/ (report.json, junit.xml, frames.log, truth.bin, trajectory.png)\n";
+  else if (!a.quiet)
+    std::cout << verdictTable(s, r) << "reports in " << out.string() << "/ (report.json, junit.xml, frames.log, truth.bin, trajectory.png"
+              << (wantsCsv(opt.record) ? ", signals.csv" : "") << (wantsMcap(opt.record) ? ", run.mcap" : "") << ")\n";
   return exitStatus(r.verdict);
 }
 
 struct CheckArgs {
-  std::string scenario, log, truth, out;
+  std::string scenario, log, truth, out, record = "none";
   bool quiet = false, json = false;
 };
 
 // Judges a recorded run again, offline: the same report files and exit status as `run`.
 int recheck(const CheckArgs& a) {
   const Scenario s = loadScenario(a.scenario);
-  RecheckInput in{a.log, a.truth.empty() ? truthBeside(a.log) : std::filesystem::path(a.truth)};
-  const RunResult r = recheckRun(s, in);
+  RecheckInput in{a.log, a.truth.empty() ? truthBeside(a.log) : std::filesystem::path(a.truth), *recordFormatsNamed(a.record)};
+  if (in.record != RecordFormats::None && (a.out.empty() || in.truth.empty()))
+    throw hil::ConfigError("--record", "needs --out and the run's truth.bin (the signals are the truth's)");
+  RunResult r = recheckRun(s, in);
+  g_invocation.stamp(r);
   if (!a.out.empty()) writeReports(s, r, a.out);
   if (a.json) std::cout << reportJson(s, r);
   else if (!a.quiet) std::cout << verdictTable(s, r) << (a.out.empty() ? "" : "reports in " + a.out + "/ (report.json, junit.xml, trajectory.png)\n");
@@ -242,7 +277,8 @@ int recheck(const CheckArgs& a) {
 
 int check(const CheckArgs& a) {
   if (!a.log.empty()) return recheck(a);
-  if (!a.truth.empty() || !a.out.empty()) throw hil::ConfigError("check", "--truth and --out go with --log (a recorded run to judge)");
+  if (!a.truth.empty() || !a.out.empty() || a.record != "none")
+    throw hil::ConfigError("check", "--truth, --out and --record go with --log (a recorded run to judge)");
   const std::string& path = a.scenario;
   const Scenario s = loadScenario(path);
   std::printf("%s: ok — %zu balls listed + %d scattered, %.0f s, seed %llu, firmware %s\n", s.name.c_str(),
@@ -255,8 +291,9 @@ int check(const CheckArgs& a) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  g_invocation = invocationOf(argc, argv);
   CLI::App app{"hilbench: hardware-in-the-loop bench for the ball-collecting robot"};
-  app.set_version_flag("--version", "hilbench 0.1.0");
+  app.set_version_flag("--version", "hilbench " + std::string(kBenchVersion));
   app.require_subcommand(1);
   RunArgs a;
   CLI::App* r = app.add_subcommand("run", "run a scenario against a firmware and check it");
@@ -267,6 +304,8 @@ int main(int argc, char** argv) {
   r->add_option("--link", a.link, "exec firmware: unix (default) or socketcan://IFACE; qemu: cobs (default) or slcan")->check(kNonEmpty);
   r->add_option("--duration", a.duration, "override the simulated duration, e.g. '60 s'")->check(kNonEmpty)->type_name("DURATION");
   r->add_option("--delivery", a.delivery, "override lockstep.delivery: declared, exact or latched (docs/lockstep.md)")->check(kNonEmpty);
+  r->add_option("--record", a.record, "signals over time beside the reports: csv (signals.csv, the default), mcap (run.mcap), all or none")
+      ->check(CLI::IsMember({"none", "csv", "mcap", "all"}));
   r->add_flag("--realtime", a.realtime, "timing: realtime — wall-clock deadlines for a firmware on its own clock (a board)");
   r->add_option("--test-bench-stall", a.test_stall, "test-only: the bench sleeps FOR at AT in a realtime run ('5 s+30 ms')")->group("");
   r->add_flag("-q,--quiet", a.quiet, "no progress and no table; the exit status says it");
@@ -299,6 +338,8 @@ int main(int argc, char** argv) {
   c->add_option("--log", ck.log, "a frame log: a run's frames.log or a candump -l capture")->check(CLI::ExistingFile);
   c->add_option("--truth", ck.truth, "the run's truth.bin (default: beside the log, if there)")->check(CLI::ExistingFile);
   c->add_option("--out", ck.out, "write report.json, junit.xml and trajectory.png here")->check(kNonEmpty);
+  c->add_option("--record", ck.record, "with --log and --out: signals.csv, run.mcap, all, as a run records them (default none)")
+      ->check(CLI::IsMember({"none", "csv", "mcap", "all"}));
   c->add_flag("-q,--quiet", ck.quiet, "no table; the exit status says it");
   c->add_flag("--json", ck.json, "print report.json to stdout");
   try {

@@ -62,6 +62,8 @@ for flag in --realtime --quiet --json; do
 done
 # CLI11 leaves a hidden option unnamed in its message
 bad run --exit-with-parent "Could not convert:  = maybe" "$scenario" "${quick[@]}" --exit-with-parent=maybe
+bad run --record "--record: bogus not in {none,csv,mcap,all}" "$scenario" "${quick[@]}" --record bogus
+bad run --record "--record:  not in {none,csv,mcap,all}" "$scenario" "${quick[@]}" --record ""
 bad run --no-such-option "The following argument was not expected: --no-such-option" "$scenario" --no-such-option
 
 # check
@@ -74,9 +76,12 @@ bad check --log "$scenario:1: expected '(sec.usec) CHANNEL ID#DATA'" "$scenario"
 "$hilbench" run "$scenario" --duration "2 s" --out "$work/recorded" -q > /dev/null 2>&1
 bad check --truth "--truth: File does not exist" "$scenario" --log "$work/recorded/frames.log" --truth "$work/none.bin"
 bad check --truth "not a truth log" "$scenario" --log "$work/recorded/frames.log" --truth "$scenario"
-bad check --truth "go with --log" "$scenario" --truth "$work/recorded/truth.bin"
+bad check --truth "--truth, --out and --record go with --log" "$scenario" --truth "$work/recorded/truth.bin"
 bad check --out "--out: expected a value" "$scenario" --log "$work/recorded/frames.log" --out ""
-bad check --out "go with --log" "$scenario" --out "$work/again"
+bad check --out "--truth, --out and --record go with --log" "$scenario" --out "$work/again"
+bad check --record "--record: needs --out and the run's truth.bin" "$scenario" --log "$work/recorded/frames.log" --record csv
+bad check --record "--record go with --log" "$scenario" --record csv
+bad check --record "--record: mp4 not in {none,csv,mcap,all}" "$scenario" --log "$work/recorded/frames.log" --record mp4
 bad check --quiet "Could not convert: --quiet = maybe" "$scenario" --quiet=maybe
 bad check --json "Could not convert: --json = maybe" "$scenario" --json=maybe
 

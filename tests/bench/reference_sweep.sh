@@ -21,7 +21,7 @@ printf '%s\n' "${runs[@]}" | xargs -P "$(nproc)" -L 1 sh -c '
     echo "FAIL $(basename "$0") seed $1 ($2 delivery): $(grep -o "\"reason\": \"[^\"]*\"" "$out/report.json" 2>/dev/null)"
     exit 1
   fi
-  rm -f "$out/frames.log" "$out/truth.bin"  # only report.json is read: 140 runs would hold 2 GB' || exit 1
+  rm -f "$out/frames.log" "$out/truth.bin" "$out/signals.csv"  # only report.json is read: 140 runs would hold 2 GB' || exit 1
 # The same verdict from every check in both deliveries.
 python3 - "$work" <<'PY' || exit 1
 import json, pathlib, sys
