@@ -132,7 +132,11 @@ RunResult runScenario(const Scenario& s, const RunOptions& opt) {
   std::optional<fwif::FrameLog> log;
   std::optional<TruthLogWriter> truth_log;  // what `hilbench check --log` needs besides the frames
   if (!opt.out.empty()) {
-    log.emplace(fwif::FrameLog::Paths{opt.out / "frames.log", {}, {}});
+    const auto file = [&](bool wanted, const char* name) { return wanted ? opt.out / name : std::filesystem::path(); };
+    const auto now = std::chrono::system_clock::now().time_since_epoch();  // the logs' absolute start
+    log.emplace(fwif::FrameLog::Paths{opt.out / "frames.log", file(opt.logs.candump_wall, "frames.wall.log"),
+                                      file(opt.logs.pcapng, "frames.pcapng"), file(opt.logs.asc, "frames.asc"),
+                                      std::chrono::duration_cast<std::chrono::microseconds>(now).count()});
     truth_log.emplace(opt.out / "truth.bin");
   }
   std::vector<std::unique_ptr<Check>> checks = s.checks.make({catalogue, s.loop.plant, s.loop.sensors});

@@ -59,6 +59,12 @@ struct RunOptions {
   std::filesystem::path out;   // reports and logs go here (created); empty: no files
   bool progress = false;       // a progress line on stderr
   RecordFormats record = RecordFormats::Csv;  // signals.csv, run.mcap, both or none (needs `out`)
+  // Frame logs besides frames.log (simulated time, always): frames.wall.log (candump, wall
+  // time), frames.pcapng (Wireshark), frames.asc (Vector ASC); the last two at the run's wall
+  // start plus simulated time.
+  struct TraceLogs {
+    bool candump_wall = false, pcapng = false, asc = false;
+  } logs;
   const volatile std::sig_atomic_t* interrupted = nullptr;  // non-zero (a signal handler's flag): end early
 };
 

@@ -21,6 +21,7 @@ hil_add_module(fwif_dbc
     dbc_parser_checks.cpp
     dbc_parser_sections.cpp
     dbc_writer.cpp
+    asc_writer.cpp
     frame_log.cpp
     pcapng_writer.cpp
     signal_codec.cpp

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "common/error.hpp"
+#include "firmware_iface/asc_writer.hpp"
 #include "firmware_iface/pcapng_writer.hpp"
 
 namespace hil::fwif {
@@ -47,10 +48,11 @@ class FrameLog::LineFile {
   bool ok_ = true;
 };
 
-FrameLog::FrameLog(const Paths& paths) : sim_(std::make_unique<LineFile>(paths.candump)) {
+FrameLog::FrameLog(const Paths& paths) : sim_(std::make_unique<LineFile>(paths.candump)), start_unix_us_(paths.start_unix_us) {
   if (!paths.wall_candump.empty()) wall_ = std::make_unique<LineFile>(paths.wall_candump);
   if (!paths.pcapng.empty())
     pcap_ = std::make_unique<PcapngWriter>(paths.pcapng, std::vector<std::string>{"b2f", "f2b"});
+  if (!paths.asc.empty()) asc_ = std::make_unique<AscWriter>(paths.asc, paths.start_unix_us / 1'000'000);
 }
 
 FrameLog::~FrameLog() = default;
@@ -59,7 +61,8 @@ void FrameLog::write(SimTime sim, std::int64_t wall_ns, Direction dir, const Can
   const std::string text = toCandump(frame);
   sim_->line(sim.count(), channelName(dir), text);
   if (wall_) wall_->line(wall_ns / 1000, channelName(dir), text);
-  if (pcap_) pcap_->write(dir == Direction::ToFirmware ? 0 : 1, static_cast<std::uint64_t>(sim.count()), frame);
+  if (pcap_) pcap_->write(dir == Direction::ToFirmware ? 0 : 1, static_cast<std::uint64_t>(start_unix_us_ + sim.count()), frame);
+  if (asc_) asc_->write(sim, dir == Direction::ToFirmware ? 1 : 2, dir == Direction::ToFirmware, frame);
   ++frames_;
 }
 
@@ -67,6 +70,7 @@ bool FrameLog::flush() {
   bool ok = sim_->flush();
   if (wall_) ok = wall_->flush() && ok;
   if (pcap_) ok = pcap_->flush() && ok;
+  if (asc_) ok = asc_->flush() && ok;
   return ok;
 }
 

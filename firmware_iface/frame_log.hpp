@@ -1,8 +1,9 @@
 #pragma once
 // Frame logs of a run, both directions, in formats other tools read: candump's log format
 // "(sec.usec) CHANNEL ID#DATA" stamped with simulated time (channel b2f: bench → firmware,
-// f2b: firmware → bench), the same lines stamped with wall time in a second file, and
-// optionally pcapng with LINKTYPE_CAN_SOCKETCAN (one interface per direction) for Wireshark.
+// f2b: firmware → bench); optionally the same lines stamped with wall time in a second file,
+// pcapng with LINKTYPE_CAN_SOCKETCAN (one interface per direction) for Wireshark, and Vector
+// ASC (one channel per direction); pcapng and ASC at the run's wall start plus simulated time.
 // The candump files are written in whole lines (64 KiB of them at a time), so a run killed
 // mid-way leaves a log that reads to its last complete line; the reader skips a last line cut
 // short without its newline.
@@ -23,6 +24,7 @@ namespace hil::fwif {
 
 std::string_view channelName(Direction d);  // "b2f" or "f2b"
 
+class AscWriter;
 class PcapngWriter;
 
 class FrameLog {
@@ -31,6 +33,8 @@ class FrameLog {
     std::filesystem::path candump;       // required
     std::filesystem::path wall_candump;  // empty: none
     std::filesystem::path pcapng;        // empty: none
+    std::filesystem::path asc;           // Vector ASC; empty: none
+    std::int64_t start_unix_us = 0;      // wall time of simulated 0: pcapng's and ASC's absolute times
   };
   // Throws std::runtime_error naming the file that cannot be created.
   explicit FrameLog(const Paths& paths);
@@ -47,6 +51,8 @@ class FrameLog {
   class LineFile;
   std::unique_ptr<LineFile> sim_, wall_;
   std::unique_ptr<PcapngWriter> pcap_;
+  std::unique_ptr<AscWriter> asc_;
+  std::int64_t start_unix_us_ = 0;
   std::uint64_t frames_ = 0;
 };
 

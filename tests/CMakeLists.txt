@@ -151,6 +151,8 @@ hil_external_test(PythonCanReadsTheCandumpLog
   /usr/bin/python3 ${HIL_EXT}/check_python_can_log.py ${HIL_EXT_OUT}/frames.log ${HIL_EXT_OUT}/frames.jsonl)
 hil_external_test(TsharkDecodesThePcapng
   ${HIL_EXT}/check_tshark.sh ${HIL_EXT_OUT}/frames.pcapng ${HIL_EXT_OUT}/frames.jsonl)
+hil_external_test(PythonCanReadsTheAscAsWrittenAndLog2ascWritesItsLines
+  /usr/bin/python3 ${HIL_EXT}/check_asc.py ${HIL_EXT_OUT}/frames.asc ${HIL_EXT_OUT}/frames.jsonl ${HIL_EXT_OUT}/frames.wall.log)
 hil_external_test(CanUtilsLog2ascConvertsTheLog
   /usr/bin/python3 ${HIL_EXT}/check_log2asc.py ${HIL_EXT_OUT}/frames.wall.log ${HIL_EXT_OUT}/frames.jsonl)
 hil_external_test(McapCoreReadsARecordedRunAsItsCsvFrameLogAndReport

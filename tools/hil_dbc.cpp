@@ -109,7 +109,8 @@ CanFrame otherFrame(int i, hil::Rng& rng) {
 int synth(const std::string& dir, int count, std::uint64_t seed) {
   const Dbc dbc = parseDbc(robotDbcText(), "robot.dbc");
   std::filesystem::create_directories(dir);
-  FrameLog log({dir + "/frames.log", dir + "/frames.wall.log", dir + "/frames.pcapng"});
+  constexpr std::int64_t kStartUs = 1'700'000'000'000'000;  // the wall time of simulated 0 (2023-11-14 22:13:20 UTC)
+  FrameLog log({dir + "/frames.log", dir + "/frames.wall.log", dir + "/frames.pcapng", dir + "/frames.asc", kStartUs});
   std::FILE* json = std::fopen((dir + "/frames.jsonl").c_str(), "w");
   if (json == nullptr) throw std::runtime_error(dir + "/frames.jsonl: cannot create");
   hil::Rng rng(seed);
@@ -126,7 +127,7 @@ int synth(const std::string& dir, int count, std::uint64_t seed) {
     }
     const Direction dir_of = m == nullptr || m->sender == "Bench" ? Direction::ToFirmware : Direction::FromFirmware;
     const hil::SimTime t = hil::SimTime::us(1000 * i + 17);
-    log.write(t, 1'700'000'000'000'000'000LL + t.count() * 1000, dir_of, f);
+    log.write(t, (kStartUs + t.count()) * 1000, dir_of, f);
     std::fprintf(json,
                  "{\"t_us\":%lld,\"channel\":\"%s\",\"id\":%u,\"extended\":%s,\"fd\":%s,\"brs\":%s,\"rtr\":%s,"
                  "\"len\":%u,\"data\":\"%s\",\"message\":\"%s\",\"signals\":{",
@@ -142,7 +143,7 @@ int synth(const std::string& dir, int count, std::uint64_t seed) {
   }
   if (!log.flush()) throw std::runtime_error(dir + ": writing the logs failed");
   std::fclose(json);
-  std::printf("%d frames in %s/frames.{log,wall.log,pcapng,jsonl}\n", count, dir.c_str());
+  std::printf("%d frames in %s/frames.{log,wall.log,pcapng,asc,jsonl}\n", count, dir.c_str());
   return 0;
 }
 

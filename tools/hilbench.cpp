@@ -104,6 +104,7 @@ Invocation invocationOf(int argc, char** argv) {
 
 struct RunArgs {
   std::string scenario, out, firmware, link, duration, delivery, test_stall, seed, record = "csv";
+  std::vector<std::string> logs;
   bool quiet = false, json = false, exit_with_parent = false, realtime = false;
 };
 
@@ -242,6 +243,11 @@ int run(const RunArgs& a) {
   RunOptions opt;
   opt.out = out;
   opt.record = *recordFormatsNamed(a.record);  // CLI11 checked the name
+  for (const std::string& l : a.logs) {
+    opt.logs.candump_wall = opt.logs.candump_wall || l == "candump-wall";
+    opt.logs.pcapng = opt.logs.pcapng || l == "pcapng";
+    opt.logs.asc = opt.logs.asc || l == "asc";
+  }
   opt.progress = !a.quiet && !a.json && ::isatty(2);
   opt.interrupted = &g_interrupted;
   catchSignals();
@@ -252,7 +258,9 @@ int run(const RunArgs& a) {
   if (a.json) std::cout << reportJson(s, r);
   else if (!a.quiet)
     std::cout << verdictTable(s, r) << "reports in " << out.string() << "/ (report.json, junit.xml, frames.log, truth.bin, trajectory.png"
-              << (wantsCsv(opt.record) ? ", signals.csv" : "") << (wantsMcap(opt.record) ? ", run.mcap" : "") << ")\n";
+              << (wantsCsv(opt.record) ? ", signals.csv" : "") << (wantsMcap(opt.record) ? ", run.mcap" : "")
+              << (opt.logs.candump_wall ? ", frames.wall.log" : "") << (opt.logs.pcapng ? ", frames.pcapng" : "")
+              << (opt.logs.asc ? ", frames.asc" : "") << ")\n";
   return exitStatus(r.verdict);
 }
 
@@ -306,6 +314,9 @@ int main(int argc, char** argv) {
   r->add_option("--delivery", a.delivery, "override lockstep.delivery: declared, exact or latched (docs/lockstep.md)")->check(kNonEmpty);
   r->add_option("--record", a.record, "signals over time beside the reports: csv (signals.csv, the default), mcap (run.mcap), all or none")
       ->check(CLI::IsMember({"none", "csv", "mcap", "all"}));
+  r->add_option("--log", a.logs, "frame logs besides frames.log (candump): candump-wall, pcapng, asc, comma-separated")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"candump", "candump-wall", "pcapng", "asc"}));
   r->add_flag("--realtime", a.realtime, "timing: realtime — wall-clock deadlines for a firmware on its own clock (a board)");
   r->add_option("--test-bench-stall", a.test_stall, "test-only: the bench sleeps FOR at AT in a realtime run ('5 s+30 ms')")->group("");
   r->add_flag("-q,--quiet", a.quiet, "no progress and no table; the exit status says it");

@@ -64,6 +64,8 @@ done
 bad run --exit-with-parent "Could not convert:  = maybe" "$scenario" "${quick[@]}" --exit-with-parent=maybe
 bad run --record "--record: bogus not in {none,csv,mcap,all}" "$scenario" "${quick[@]}" --record bogus
 bad run --record "--record:  not in {none,csv,mcap,all}" "$scenario" "${quick[@]}" --record ""
+bad run --log "--log: blf not in {candump,candump-wall,pcapng,asc}" "$scenario" "${quick[@]}" --log blf
+bad run --log "--log: pcap not in {candump,candump-wall,pcapng,asc}" "$scenario" "${quick[@]}" --log asc,pcap
 bad run --no-such-option "The following argument was not expected: --no-such-option" "$scenario" --no-such-option
 
 # check

@@ -20,6 +20,23 @@ assert {c["name"] for c in r["checks"]} >= {"commands", "cycles", "serve", "miss
 PY
 [ $rc -eq 1 ] || fail "a 20 s smoke run cannot clear its balls: exit $rc, expected 1"
 
+# --log: the wall-time candump log, pcapng and ASC beside frames.log, every frame in each; pcapng's
+# and ASC's times at the run's wall start.
+"$hilbench" run "$src/bench/scenarios/smoke.yaml" --out "$out/logs" --quiet --duration "5 s" --log candump-wall,pcapng,asc; rc=$?
+[ $rc -eq 1 ] || fail "--log: exit $rc, expected 1 (5 s cannot clear the balls)"
+frames=$(wc -l < "$out/logs/frames.log")
+[ "$(wc -l < "$out/logs/frames.wall.log")" -eq "$frames" ] || fail "--log: frames.wall.log has not frames.log's $frames frames"
+[ "$(grep -c '^ *[0-9]*\.[0-9]* [12] ' "$out/logs/frames.asc")" -eq "$frames" ] || fail "--log: frames.asc has not frames.log's $frames frames"
+started=$(python3 -c 'import json,sys,datetime; s=json.load(open(sys.argv[1]))["bench"]["started_utc"]; print(int(datetime.datetime.strptime(s, "%Y-%m-%dT%H:%M:%SZ").replace(tzinfo=datetime.timezone.utc).timestamp()))' "$out/logs/report.json")
+if command -v tshark > /dev/null; then
+  epochs=$(tshark -r "$out/logs/frames.pcapng" -T fields -e frame.time_epoch 2>/dev/null)
+  [ "$(wc -l <<<"$epochs")" -eq "$frames" ] || fail "--log: tshark reads $(wc -l <<<"$epochs") frames of the pcapng, not $frames"
+  first=$(head -1 <<<"$epochs" | cut -d. -f1)
+  [ "$first" -ge $((started - 5)) ] && [ "$first" -le $((started + 120)) ] || fail "--log: the pcapng starts at $first, the run at $started"
+fi
+"$hilbench" run "$src/bench/scenarios/smoke.yaml" --log bogus --duration "1 s" -q --out "$out/bogus" 2>/dev/null; rc=$?
+[ $rc -eq 2 ] || fail "--log bogus: exit $rc, expected 2"
+
 "$hilbench" run "$src/bench/scenarios/smoke.yaml" --out "$out/garbage" --quiet --duration "3 s" \
   --firmware "exec:$scripted {link} --garbage"; rc=$?
 [ $rc -eq 1 ] || fail "a firmware failing checks: exit $rc, expected 1"
