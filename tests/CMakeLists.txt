@@ -251,6 +251,9 @@ add_test(NAME ReliabilityDocListsEveryCaseTheTestsHave
   COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/reliability.py --check ${PROJECT_SOURCE_DIR}/RELIABILITY.md
           --build ${PROJECT_BINARY_DIR})
 set_tests_properties(ReliabilityDocListsEveryCaseTheTestsHave PROPERTIES LABELS docs)
+add_test(NAME ReadmeScenarioExamplePassesAndItsTypoGivesTheQuotedMessage
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/readme_examples_test.py $<TARGET_FILE:hilbench> ${PROJECT_SOURCE_DIR})
+set_tests_properties(ReadmeScenarioExamplePassesAndItsTypoGivesTheQuotedMessage PROPERTIES LABELS docs)
 
 add_test(NAME AFullDiskOrAReadOnlyOutEndsTheRunWithAClearErrorAndNoHalfWrittenReport
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench/full_disk.sh $<TARGET_FILE:hilbench> ${PROJECT_SOURCE_DIR})
