@@ -14,6 +14,7 @@ hil_add_module(bench
   SOURCES
     actuation.cpp
     campaign_db.cpp
+    campaign_page.cpp
     campaign_report.cpp
     campaign_runner.cpp
     catalogue_spec.cpp

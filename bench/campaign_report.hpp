@@ -1,9 +1,8 @@
 #pragma once
 // What people read of a campaign: the terminal summary (outcome counts per fault target × mode),
-// junit.xml (one testcase per run; failed, unsafe, hang, crash and error fail), a self-contained
-// HTML page (the summary, a heat map of the worst outcome per fault set × scenario, links to the
-// worst runs' trajectory pictures), and the comparison of two campaigns' databases — the
-// regression gate between two firmware versions.
+// junit.xml (one testcase per run; failed, unsafe, hang, crash and error fail), and the
+// comparison of two campaigns' databases — the regression gate between two firmware versions.
+// Its HTML page is bench/campaign_page.hpp.
 
 #include <filesystem>
 #include <string>
@@ -13,9 +12,10 @@
 
 namespace hil::bench {
 
+// A recorded run's outcome; one the database does not name (none yet) counts as an error.
+Outcome outcomeOf(const RunRecord& r);
 std::string campaignSummary(const std::vector<RunRecord>& runs);
 std::string campaignJunit(const std::string& name, const std::vector<RunRecord>& runs);
-void writeCampaignHtml(const std::string& name, const std::vector<RunRecord>& runs, const std::filesystem::path& dir);
 
 struct Comparison {
   std::vector<std::string> regressions, improvements;  // one line per run, with the outcomes or metrics

@@ -115,7 +115,7 @@ hil_add_test(hil_fault_injection_tests
 target_compile_definitions(hil_fault_injection_tests PRIVATE HIL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 hil_add_test(hil_campaign_tests
-  SOURCES bench/campaign_test.cpp
+  SOURCES bench/campaign_test.cpp bench/campaign_page_test.cpp
   DEPS hil::bench
   LABELS campaign)
 target_compile_definitions(hil_campaign_tests PRIVATE HILBENCH="$<TARGET_FILE:hilbench>" HIL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

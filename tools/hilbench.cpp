@@ -28,6 +28,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "bench/campaign_page.hpp"
 #include "bench/campaign_report.hpp"
 #include "bench/campaign_runner.hpp"
 #include "bench/recheck.hpp"
@@ -185,7 +186,8 @@ int report(const std::string& file, const std::string& html, const std::string& 
   const std::string name = db.meta("campaign");
   std::printf("%s", campaignSummary(runs).c_str());
   if (!html.empty()) {
-    writeCampaignHtml(name, runs, html);
+    const std::string t = db.meta("tolerance");
+    writeCampaignHtml(name, runs, t.empty() ? 0.10 : std::stod(t), html);
     std::printf("wrote %s/index.html\n", html.c_str());
   }
   if (!junit.empty()) hil::writeTextFile(junit, campaignJunit(name, runs));
