@@ -15,7 +15,7 @@ enum Opcode : std::uint8_t {
   kMessageIndex = 0x07, kChunkIndex = 0x08, kStatistics = 0x0B, kSummaryOffset = 0x0E, kDataEnd = 0x0F,
 };
 constexpr std::size_t kChunkBytes = 1u << 20;  // uncompressed records per chunk
-constexpr int kZstdLevel = 3;                  // zstd's default: JSON shrinks about tenfold, fast
+constexpr int kZstdLevel = 1;                  // zstd's fastest: the JSON still shrinks about sevenfold
 
 // Little-endian fields, as every MCAP integer is.
 template <class T>

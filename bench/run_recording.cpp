@@ -11,12 +11,15 @@
 namespace hil::bench {
 namespace {
 
-// Nine significant digits (the truth is float: 7 are exact), never "-29.200000000000003" for a
-// decoded -29.2; nothing for NaN (no value yet).
+// An integer as one ("3", "19973"); anything else as the shortest text of its float, which is
+// what the plant's truth is and more digits than a decoded signal has ("-29.2", never
+// "-29.200000000000003"), and the fastest to print; nothing for NaN (no value yet).
 void number(std::string& out, double v) {
   if (!std::isfinite(v)) return;
   char b[32];
-  const auto r = std::to_chars(b, b + sizeof b, v, std::chars_format::general, 9);
+  const auto whole = static_cast<std::int64_t>(v);
+  const auto r = static_cast<double>(whole) == v && std::abs(v) < 0x1p53 ? std::to_chars(b, b + sizeof b, whole)
+                                                                         : std::to_chars(b, b + sizeof b, static_cast<float>(v));
   out.append(b, r.ptr);
 }
 
@@ -114,8 +117,9 @@ std::string sceneUpdateSchema() {
          R"(},"lines":{"type":"array","items":)" + line + R"(},"triangles":)" + any + R"(,"texts":)" + any + R"(,"models":)" + any + "}}}}}";
 }
 constexpr const char* kCanFrameSchema =
-    R"({"title":"hilbench.CanFrame","type":"object","properties":{"timestamp":{"type":"object"},"id":{"type":"integer"},)"
-    R"("extended":{"type":"boolean"},"fd":{"type":"boolean"},"rtr":{"type":"boolean"},"data":{"type":"string","description":"hex"}}})";
+    R"({"title":"hilbench.CanFrame","type":"object","required":["id","data"],"properties":{"id":{"type":"integer"},)"
+    R"("extended":{"type":"boolean","default":false},"fd":{"type":"boolean","default":false},"rtr":{"type":"boolean","default":false},)"
+    R"("data":{"type":"string","description":"the payload in hex"}}})";
 
 // The /signals message: the columns nested by the dots in their names ("truth.wheel_left.speed"
 // is {"truth":{"wheel_left":{"speed":…}}}), so that a plot names /signals.truth.wheel_left.speed.
@@ -198,10 +202,11 @@ std::string signalsCsv(const SignalRecording& rec, const std::vector<faults::App
 
 namespace {
 
+// A message of the file: its JSON in an arena shared by all (one allocation, not 300 000).
 struct Timed {
   std::uint64_t t_ns;
   std::uint16_t channel;
-  std::string data;
+  std::size_t at, size;  // in the arena
 };
 
 std::string color(double r, double g, double b, double a) {
@@ -269,14 +274,19 @@ std::size_t rowAt(const SignalRecording& rec, double t) {
   return lo;
 }
 
-std::string canJson(const RecordedFrame& f) {
+// {"id":256,"data":"00FF"} plus "extended", "fd" and "rtr" when true: the time is the message's
+// log time, and a paper_16_balls run has 280 000 frames (each byte here costs 0.3 MB to write).
+void canJson(std::string& j, const RecordedFrame& f, const std::vector<std::uint8_t>& bytes) {
   static constexpr char kHex[] = "0123456789ABCDEF";
-  std::string j = "{\"timestamp\":";
-  stamp(j, ns(f.t));
-  j += ",\"id\":" + std::to_string(f.frame.id) + ",\"extended\":" + (f.frame.extended ? "true" : "false") +
-       ",\"fd\":" + (f.frame.fd ? "true" : "false") + ",\"rtr\":" + (f.frame.rtr ? "true" : "false") + ",\"data\":\"";
-  for (std::size_t i = 0; i < f.frame.len; ++i) j += kHex[f.frame.data[i] >> 4], j += kHex[f.frame.data[i] & 15];
-  return j + "\"}";
+  char b[16];
+  j += "{\"id\":";
+  j.append(b, std::to_chars(b, b + sizeof b, f.id).ptr);
+  if (f.extended) j += ",\"extended\":true";
+  if (f.fd) j += ",\"fd\":true";
+  if (f.rtr) j += ",\"rtr\":true";
+  j += ",\"data\":\"";
+  for (std::size_t i = 0; i < f.len; ++i) j += kHex[bytes[f.data_at + i] >> 4], j += kHex[bytes[f.data_at + i] & 15];
+  j += "\"}";
 }
 
 }  // namespace
@@ -300,6 +310,12 @@ std::string runMcap(const SignalRecording& rec, const RunResult& r, const plant:
 
   std::vector<Timed> messages;
   messages.reserve(rec.rows() * 3 + rec.frames.size() + rec.floor.size());
+  std::string arena;
+  arena.reserve(rec.frames.size() * 40 + rec.rows() * 1500);
+  const auto add = [&](std::uint64_t t, std::uint16_t channel, std::string_view json) {
+    messages.push_back({t, channel, arena.size(), json.size()});
+    arena += json;
+  };
   const auto column = [&](std::string_view name) {
     const auto it = std::find_if(rec.columns.begin(), rec.columns.end(), [&](const SignalColumn& c) { return c.name == name; });
     return it == rec.columns.end() ? rec.columns.size() : static_cast<std::size_t>(it - rec.columns.begin());
@@ -308,17 +324,18 @@ std::string runMcap(const SignalRecording& rec, const RunResult& r, const plant:
   const std::size_t ex = column("pose.x"), ey = column("pose.y"), eh = column("pose.heading");
   for (std::size_t row = 0; row < rec.rows(); ++row) {
     const std::uint64_t t = ns(rec.at(row, 0));
-    messages.push_back({t, truth_pose, poseInFrame(t, rec.at(row, tx), rec.at(row, ty), rec.at(row, th))});
+    add(t, truth_pose, poseInFrame(t, rec.at(row, tx), rec.at(row, ty), rec.at(row, th)));
     if (ex < rec.columns.size() && std::isfinite(rec.at(row, ex)))
-      messages.push_back({t, firmware_pose, poseInFrame(t, rec.at(row, ex), rec.at(row, ey), rec.at(row, eh))});
+      add(t, firmware_pose, poseInFrame(t, rec.at(row, ex), rec.at(row, ey), rec.at(row, eh)));
     std::string j;
     fieldValue(j, tree, rec, row);
     j.back() = ',';  // and the faults, as signals.csv has them
     j += "\"faults\":";
     jsonString(j, activeFaults(r.fault_windows, SimTime::us(std::llround(rec.at(row, 0) * 1e6))));
-    messages.push_back({t, signals, j + '}'});
+    j += '}';
+    add(t, signals, j);
   }
-  messages.push_back({0, scene, sceneUpdate(arenaEntity(plant.arena))});
+  add(0, scene, sceneUpdate(arenaEntity(plant.arena)));
   const std::string white = color(0.95, 0.95, 0.9, 1), blue = color(0.2, 0.4, 0.9, 0.8);
   for (const FloorSnapshot& f : rec.floor) {
     const std::uint64_t t = ns(f.t);
@@ -331,7 +348,7 @@ std::string runMcap(const SignalRecording& rec, const RunResult& r, const plant:
       const std::size_t row = rowAt(rec, f.t.toSeconds());
       robot = primitive(rec.at(row, tx), rec.at(row, ty), 0.1, rec.at(row, th), plant.chassis.length, plant.chassis.width, 0.2, blue);
     }
-    messages.push_back({t, scene, sceneUpdate(entity(t, "balls", "", balls, "", "") + "," + entity(t, "robot", robot, "", "", ""))});
+    add(t, scene, sceneUpdate(entity(t, "balls", "", balls, "", "") + "," + entity(t, "robot", robot, "", "", "")));
   }
   for (const CheckResult& c : r.checks)
     for (const Evidence& e : c.evidence) {
@@ -342,7 +359,7 @@ std::string runMcap(const SignalRecording& rec, const RunResult& r, const plant:
       j += ",\"name\":";
       jsonString(j, c.name);
       j += ",\"file\":\"\",\"line\":0}";
-      messages.push_back({ns(e.t), evidence, std::move(j)});
+      add(ns(e.t), evidence, std::move(j));
     }
   for (const faults::AppliedWindow& w : r.fault_windows)
     for (const auto& [at, what] : {std::pair{w.opened, "opened"}, {w.closed, "closed"}}) {
@@ -352,11 +369,15 @@ std::string runMcap(const SignalRecording& rec, const RunResult& r, const plant:
       j += ",\"level\":3,\"message\":";
       jsonString(j, "fault " + w.fault + " " + what);
       j += ",\"name\":\"faults\",\"file\":\"\",\"line\":0}";
-      messages.push_back({ns(at), evidence, std::move(j)});
+      add(ns(at), evidence, std::move(j));
     }
-  for (const RecordedFrame& f : rec.frames) messages.push_back({ns(f.t), f.to_firmware ? can_in : can_out, canJson(f)});
+  for (const RecordedFrame& f : rec.frames) {
+    const std::size_t at = arena.size();
+    canJson(arena, f, rec.frame_bytes);
+    messages.push_back({ns(f.t), f.to_firmware ? can_in : can_out, at, arena.size() - at});
+  }
   std::stable_sort(messages.begin(), messages.end(), [](const Timed& a, const Timed& b) { return a.t_ns < b.t_ns; });
-  for (const Timed& m : messages) mcap.message(m.channel, m.t_ns, m.data);
+  for (const Timed& m : messages) mcap.message(m.channel, m.t_ns, std::string_view(arena).substr(m.at, m.size));
   return mcap.finish();
 }
 

@@ -23,12 +23,13 @@ esac
 bash scripts/setup.sh
 
 # A disk that fills mid-suite fails tests far from the cause (a CI run once failed a sweep and a
-# build that way): say up front how much room there is. A whole .ci/run needs about 8 GB: the
-# three build trees and, at its peak, about 1 GB of run outputs in the temporary folder.
+# build that way): say up front how much room there is. A whole .ci/run took 3.4 GB at its peak
+# (2026-12-22: the three build trees, the mutation workers' trees, the runs' outputs in the
+# temporary folder); below 5 GB free, a warning.
 for dir in . "${TMPDIR:-/tmp}"; do
   free_kb=$(df -Pk "$dir" | awk 'NR == 2 {print $4}')
-  if [ "$free_kb" -lt $((8 << 20)) ]; then
-    echo "test.sh: WARNING: only $((free_kb >> 20)) GB free in $(cd "$dir" && pwd); the whole CI needs about 8 GB" >&2
+  if [ "$free_kb" -lt $((5 << 20)) ]; then
+    echo "test.sh: WARNING: only $((free_kb >> 20)) GB free in $(cd "$dir" && pwd); the whole CI needs about 4 GB" >&2
   fi
 done
 

@@ -86,9 +86,8 @@ void SignalTap::observe(const Observation& o) {
     for (std::size_t i = 0; i < firmware_slots_.size(); ++i)
       if (firmware_slots_[i].group == d.group) latest_[i] = d.values[firmware_slots_[i].slot];
   if (def_.keep_frames) {
-    for (const fwif::TimedFrame& f : o.to_firmware) rec_.frames.push_back({std::max(f.at, SimTime::zero()), true, f.frame});
-    for (std::size_t i = 0; i < o.received.size(); ++i)
-      rec_.frames.push_back({o.arrived.empty() ? o.t : o.arrived[i], false, o.received[i]});
+    for (const fwif::TimedFrame& f : o.to_firmware) keep(std::max(f.at, SimTime::zero()), true, f.frame);
+    for (std::size_t i = 0; i < o.received.size(); ++i) keep(o.arrived.empty() ? o.t : o.arrived[i], false, o.received[i]);
   }
   if (o.t >= next_row_) {
     next_row_ = o.t + def_.period;
@@ -100,6 +99,11 @@ void SignalTap::observe(const Observation& o) {
     for (const plant::FloorBall& b : o.truth.floor) s.balls.push_back(b.position);
     rec_.floor.push_back(std::move(s));
   }
+}
+
+void SignalTap::keep(SimTime t, bool to_firmware, const fwif::CanFrame& f) {
+  rec_.frames.push_back({t, f.id, static_cast<std::uint32_t>(rec_.frame_bytes.size()), f.len, to_firmware, f.extended, f.fd, f.rtr});
+  rec_.frame_bytes.insert(rec_.frame_bytes.end(), f.data.begin(), f.data.begin() + f.len);
 }
 
 void SignalTap::sample(const Observation& o) {

@@ -31,10 +31,14 @@ struct SignalColumn {
   std::map<std::int64_t, std::string> value_names;  // the DBC's value table (a copy: the recording outlives the catalogue)
 };
 
+// A frame as the MCAP keeps it: its payload in SignalRecording::frame_bytes (a paper_16_balls
+// run has 280 000 frames; a CanFrame's 64-byte array each would be 25 MB).
 struct RecordedFrame {
   SimTime t;
-  bool to_firmware;
-  fwif::CanFrame frame;
+  std::uint32_t id = 0;
+  std::uint32_t data_at = 0;  // its bytes: frame_bytes[data_at, data_at + len)
+  std::uint8_t len = 0;
+  bool to_firmware = false, extended = false, fd = false, rtr = false;
 };
 
 struct FloorSnapshot {
@@ -47,6 +51,7 @@ struct SignalRecording {
   std::vector<double> cells;          // row-major, columns.size() per row; NaN: no value yet
   std::vector<FloorSnapshot> floor;   // every `floor_period`
   std::vector<RecordedFrame> frames;  // empty unless kept
+  std::vector<std::uint8_t> frame_bytes;
   std::size_t rows() const { return columns.empty() ? 0 : cells.size() / columns.size(); }
   double at(std::size_t row, std::size_t column) const { return cells[row * columns.size() + column]; }
 };
@@ -69,6 +74,7 @@ class SignalTap final : public StopTap {
     std::size_t slot;
   };
   void sample(const Observation& o);
+  void keep(SimTime t, bool to_firmware, const fwif::CanFrame& f);
   SignalTapDef def_;
   std::vector<FirmwareSlot> firmware_slots_;  // the firmware columns, after the truth's
   std::vector<double> latest_;                // their latest values (NaN until the first frame)
