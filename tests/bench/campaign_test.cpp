@@ -20,7 +20,8 @@ namespace {
 
 using namespace std::chrono_literals;
 
-const std::string kCampaign = HIL_SOURCE_DIR "/fault_injection/campaigns/smoke_campaign.yaml";
+// smoke_campaign.yaml on a 45 s smoke.yaml: 8 runs, each half as long (tests/bench/short_campaign.yaml).
+const std::string kCampaign = HIL_SOURCE_DIR "/tests/bench/short_campaign.yaml";
 
 std::filesystem::path fresh(const std::string& name) { return test_support::scratchDir("campaign_test", name); }
 
