@@ -277,7 +277,6 @@ std::size_t rowAt(const SignalRecording& rec, double t) {
 // {"id":256,"data":"00FF"} plus "extended", "fd" and "rtr" when true: the time is the message's
 // log time, and a paper_16_balls run has 280 000 frames (each byte here costs 0.3 MB to write).
 void canJson(std::string& j, const RecordedFrame& f, const std::vector<std::uint8_t>& bytes) {
-  static constexpr char kHex[] = "0123456789ABCDEF";
   char b[16];
   j += "{\"id\":";
   j.append(b, std::to_chars(b, b + sizeof b, f.id).ptr);
@@ -285,7 +284,7 @@ void canJson(std::string& j, const RecordedFrame& f, const std::vector<std::uint
   if (f.fd) j += ",\"fd\":true";
   if (f.rtr) j += ",\"rtr\":true";
   j += ",\"data\":\"";
-  for (std::size_t i = 0; i < f.len; ++i) j += kHex[bytes[f.data_at + i] >> 4], j += kHex[bytes[f.data_at + i] & 15];
+  fwif::appendHex(j, std::span(bytes).subspan(f.data_at, f.len));
   j += "\"}";
 }
 

@@ -8,22 +8,6 @@ namespace {
 
 constexpr std::size_t kChunk = 1 << 16;  // bytes of whole lines per write
 
-void hexByte(std::string& s, std::uint8_t b) {
-  static constexpr char kHex[] = "0123456789ABCDEF";
-  s += ' ';
-  s += kHex[b >> 4];
-  s += kHex[b & 15];
-}
-
-// FD lengths to their DLC code (9-15 for 12-64 bytes).
-int fdDlc(std::uint8_t len) {
-  static constexpr std::uint8_t kLengths[] = {12, 16, 20, 24, 32, 48, 64};
-  if (len <= 8) return len;
-  for (int i = 0; i < 7; ++i)
-    if (len <= kLengths[i]) return 9 + i;
-  return 15;
-}
-
 }  // namespace
 
 AscWriter::AscWriter(const std::filesystem::path& path, std::int64_t start_unix_s) : f_(std::fopen(path.c_str(), "w")) {
@@ -50,16 +34,15 @@ void AscWriter::write(SimTime t, int channel, bool tx, const CanFrame& f) {
   std::snprintf(id, sizeof id, "%X%s", f.id, f.extended ? "x" : "");
   if (f.fd) {  // "t CANFD ch dir id  brs esi dlc len bytes…": the fields python-can and CANalyzer read
     std::snprintf(head, sizeof head, "%4lld.%06lld CANFD %3d %s %10s %33s %d %d %x %2d", us / 1'000'000, us % 1'000'000, channel, dir,
-                  id, "", f.brs ? 1 : 0, 0, fdDlc(f.len), f.len);
+                  id, "", f.brs ? 1 : 0, 0, dlcFor(f.len), f.len);
     pending_ += head;
-    for (std::size_t i = 0; i < f.len; ++i) hexByte(pending_, f.data[i]);
+    appendHex(pending_, payload(f), ' ');
     pending_ += "   0    0       0 0 0 0 0 0\n";  // message duration, length in bits, flags, CRC, …: not known
   } else {
     std::snprintf(head, sizeof head, "%4lld.%06lld %d  %-15s %s   %c %d", us / 1'000'000, us % 1'000'000, channel, id, dir,
                   f.rtr ? 'r' : 'd', f.len);
     pending_ += head;
-    if (!f.rtr)
-      for (std::size_t i = 0; i < f.len; ++i) hexByte(pending_, f.data[i]);
+    if (!f.rtr) appendHex(pending_, payload(f), ' ');
     pending_ += '\n';
   }
   if (pending_.size() >= kChunk) flush();

@@ -41,11 +41,16 @@ std::string toCandump(const CanFrame& f) {
     if (f.len > 0) s += kHex[f.len];  // newer candump writes the requested length: 123#R4
     return s;
   }
-  for (std::size_t i = 0; i < f.len; ++i) {
-    s += kHex[f.data[i] >> 4];
-    s += kHex[f.data[i] & 0xF];
-  }
+  appendHex(s, payload(f));
   return s;
+}
+
+void appendHex(std::string& out, std::span<const std::uint8_t> bytes, char separator) {
+  for (const std::uint8_t b : bytes) {
+    if (separator != '\0') out += separator;
+    out += kHex[b >> 4];
+    out += kHex[b & 0xF];
+  }
 }
 
 static int hexValue(char c) {

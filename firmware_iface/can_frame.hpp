@@ -5,6 +5,7 @@
 #include <array>
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 
@@ -37,6 +38,10 @@ inline std::uint8_t fdLengthFor(std::size_t bytes) { return kDlcLengths[dlcFor(b
 // candump's compact form: "123#DEADBEEF", "12345678#00", "123#R", "123#R4" (remote request
 // for 4 bytes), "123##1AABB" (FD, flags nibble).
 std::string toCandump(const CanFrame& f);
+// Appends bytes in upper-case hex ("DEADBEEF"), or with `separator` before each byte
+// (" DE AD BE EF"): the candump, ASC and MCAP writers' one payload encoding.
+void appendHex(std::string& out, std::span<const std::uint8_t> bytes, char separator = '\0');
+inline std::span<const std::uint8_t> payload(const CanFrame& f) { return {f.data.data(), f.len}; }
 std::optional<CanFrame> fromCandump(std::string_view text);
 
 }  // namespace hil::fwif

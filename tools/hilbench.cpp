@@ -160,6 +160,12 @@ int campaign(const CampaignArgs& a) {
   return p.interrupted ? 3 : 0;
 }
 
+// The tolerance a campaign's database was classified with (its meta table), else the default.
+double toleranceOf(const CampaignDb& db, double otherwise = 0.10) {
+  const std::string t = db.meta("tolerance");
+  return t.empty() ? otherwise : std::stod(t);
+}
+
 int merge(const std::vector<std::string>& files) {
   if (files.size() < 2) throw hil::ConfigError("merge", "expected OUT.db and at least one shard database");
   for (std::size_t i = 1; i < files.size(); ++i)
@@ -170,7 +176,7 @@ int merge(const std::vector<std::string>& files) {
     for (std::size_t i = 1; i < files.size(); ++i) {
       const CampaignDb in(files[i]);
       for (const RunRecord& r : in.all()) out.insert(r);
-      if (const std::string t = in.meta("tolerance"); !t.empty()) tolerance = std::stod(t);
+      tolerance = toleranceOf(in, tolerance);
     }
     out.setMeta("tolerance", std::to_string(tolerance));
     out.classifyAll(tolerance);
@@ -186,8 +192,7 @@ int report(const std::string& file, const std::string& html, const std::string& 
   const std::string name = db.meta("campaign");
   std::printf("%s", campaignSummary(runs).c_str());
   if (!html.empty()) {
-    const std::string t = db.meta("tolerance");
-    writeCampaignHtml(name, runs, t.empty() ? 0.10 : std::stod(t), html);
+    writeCampaignHtml(name, runs, toleranceOf(db), html);
     std::printf("wrote %s/index.html\n", html.c_str());
   }
   if (!junit.empty()) hil::writeTextFile(junit, campaignJunit(name, runs));
@@ -198,8 +203,7 @@ int compare(const std::string& a, const std::string& b) {
   for (const auto& f : {a, b})
     if (!std::filesystem::exists(f)) throw hil::ConfigError(f, "no such database");
   const CampaignDb da(a), dbb(b);
-  const std::string t = da.meta("tolerance");
-  const Comparison c = compareCampaigns(da.all(), dbb.all(), t.empty() ? 0.10 : std::stod(t));
+  const Comparison c = compareCampaigns(da.all(), dbb.all(), toleranceOf(da));
   if (c.compared == 0)  // a regression gate that compared nothing must not pass
     throw hil::ConfigError("compare", "no run of " + b + " is in " + a + " (" + std::to_string(c.only_in_a) + " runs only in " + a +
                                           ", " + std::to_string(c.only_in_b) + " only in " + b + "): nothing to compare");
